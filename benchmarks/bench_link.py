@@ -5,12 +5,16 @@ started for it, for ``--duration`` s at 1 ms:
 
 * host ``link``: the link component alone (``UdpLink``, as graph=hil builds it) driven by a PD hold at
   the start position, in a process of its own: the paced exchange and nothing else;
-* host ``run``: ``vafts-sim scenario=hardware_1khz engine=master graph=hil``, the whole closed loop
-  (controller, master, the MCAP log written every step);
+* host ``run``: ``vafts-sim scenario=hardware_1khz engine=master graph=hil engine.compiled=false``, the
+  whole closed loop (controller, master, the MCAP log written every step) in the master's Python loop;
+* host ``core``: the same closed loop in the master's compiled core (the default of graph=hil with
+  ``link.loop=c``): the whole paced run in one C call on a thread of its own, the records drained to the
+  log from a ring by the main thread;
 
-each with ``link.loop=python`` (the paced exchange in Python, as before issue 13: the baseline) and
-``link.loop=c`` (the compiled exchange, vafts_cosim/hil/c/rtlink.c), idle and with a CPU hog (a busy
-Python loop this script starts) on ``--hog-cpu``. The host loop is pinned to ``--host-cpu`` and the
+the first two with ``link.loop=python`` (the paced exchange in Python, as before issue 13: the baseline)
+and ``link.loop=c`` (the compiled exchange, vafts_cosim/hil/c/rtlink.c), ``core`` with ``c`` (it runs
+the exchange in C only), idle and with a CPU hog (a busy Python loop this script starts) on
+``--hog-cpu``. The host loop is pinned to ``--host-cpu`` and the
 device to ``--device-cpu`` (``link.cpus``, ``device.cpus``), both at SCHED_FIFO (``link.priority``,
 ``device.priority``; refused without CAP_SYS_NICE, which the ``realtime`` column shows). The figures
 are the link's own counts (``UdpLink.timing``, summary.json's ``link``: every step) and the device's;
@@ -44,6 +48,8 @@ SCENARIO = ["scenario=hardware_1khz"]
 TOLERANT = {"device": ["device.watchdog=0.25"], "link": ["link.timeout=0.3"]}
 #: issue 13's targets: (max missed fraction, max p99 [s], max round trip [s]) per load
 TARGETS = {"idle": (0.0, 0.3e-3, 1e-3), "hog": (1e-3, None, None)}
+#: the link.loop values each host runs (the compiled core runs the exchange in C only)
+HOST_LOOPS = {"link": ("python", "c"), "run": ("python", "c"), "core": ("c",)}
 
 
 def load() -> str:
@@ -138,7 +144,8 @@ def run(host: str, loop: str, hog: bool, args: argparse.Namespace, work: Path) -
             cmd = [sys.executable, __file__, "--hold", json.dumps(overrides), "--duration", str(args.duration)]
         else:
             cmd = [sys.executable, "-m", "vafts_cosim", *SCENARIO, "engine=master", "graph=hil", *overrides]
-            cmd += [f"sim.duration={args.duration}", f"hydra.run.dir={work / 'run'}"]
+            cmd += [f"engine.compiled={host == 'core'}", f"sim.duration={args.duration}"]
+            cmd += [f"hydra.run.dir={work / 'run'}"]
         proc = subprocess.run(cmd, cwd=work, capture_output=True, text=True)
     if host == "link":
         if proc.returncode != 0:
@@ -209,7 +216,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     """Run the rows asked for, print the table, optionally write JSON; exit 1 if a row of the C loop failed."""
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--duration", type=float, default=60.0, help="seconds of each run (default 60)")
-    ap.add_argument("--hosts", default="link,run", help="comma-separated: link, run (default both)")
+    ap.add_argument("--hosts", default="link,run,core", help="comma-separated: link, run, core (default all)")
     ap.add_argument("--loops", default="python,c", help="comma-separated link.loop values (default python,c)")
     ap.add_argument("--loads", default="idle,hog", help="comma-separated: idle, hog (default both)")
     ap.add_argument("--host-cpu", type=int, default=0)
@@ -227,7 +234,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     with tempfile.TemporaryDirectory(prefix="bench_link_") as tmp:
         for host in args.hosts.split(","):
             for hog in (h == "hog" for h in args.loads.split(",")):
-                for loop in args.loops.split(","):
+                for loop in (x for x in args.loops.split(",") if x in HOST_LOOPS[host]):
                     rows.append(run(host, loop, hog, args, Path(tmp)))
                     print(f"  {rows[-1]['name']}: {rows[-1]['status']}, {verdict(rows[-1])}", flush=True)
     print(table(rows))

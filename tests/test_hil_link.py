@@ -18,6 +18,7 @@ import pytest
 from hil_support import config
 
 from vafts_cosim.config.packing import block_parameters
+from vafts_cosim.engine import simulate
 from vafts_cosim.errors import ComponentError
 from vafts_cosim.hil.link import UdpLink
 from vafts_cosim.hil.protocol import COMMAND, STATE, Command, CommandFlag, PacketReader, State, StateFlag
@@ -250,3 +251,23 @@ def test_steps_are_paced_to_wall_clock_time(loop):
     assert 199 * H <= elapsed < 0.2 + 5.0
     stats = link.stats()
     assert stats["steps"] == 200 and stats["commands"] == device.hellos + 200 + 1  # hello(s), steps, switch-off
+
+
+@pytest.mark.parametrize(
+    ("flag", "status", "said"),
+    [
+        (StateFlag.WATCHDOG, "link_lost", "the device's watchdog switched the torque off"),
+        (StateFlag.FAULT, "error", "the device reports a fault, torque off"),
+    ],
+)
+def test_the_compiled_core_ends_on_the_device_flags_as_the_link_does(flag, status, said):
+    # graph=hil in the master's compiled core: the link's step in C, its failures worded by the link
+    device = FakeDevice(lambda cmd, n: [state(n, cmd, flags=flag if n > 5 else StateFlag.ENABLED)])
+    cfg = config(f"link.port={device.sock.getsockname()[1]}", "engine=master", "graph=hil", "link.timeout=0.3")
+    records = simulate(cfg, duration=1.0)
+    device.close()
+    assert records.status == status and said in records.outcome.message, records.outcome.message
+    # the hello(s), then steps until the state of the 6th command flagged it: the record of that instant is the last
+    k = records.outcome.steps
+    assert records.k[-1] == k and 0 < k < 10
+    assert device.last is not None and device.last.flags == CommandFlag(0)  # told to switch the torque off

@@ -10,11 +10,16 @@ This machine's virtual CPUs can stall a process for tens of milliseconds even un
 these runs use a 0.25 s device watchdog and a 0.3 s link timeout (the 50 ms / 0.1 s defaults are
 tested without such stalls in test_hil_device.py and test_hil_link.py), and allow any fraction of
 missed deadlines, except the test of the ``degraded`` status, whose injected delay misses every one.
+
+A graph with the link runs in the master's compiled core by default (the whole paced run in one C
+call, records through a ring to the log); ``engine.compiled=false`` is the Python loop around the same
+compiled exchange. Both are held to the same reference.
 """
 
 from __future__ import annotations
 
 import json
+import signal
 import subprocess
 import sys
 import threading
@@ -27,7 +32,10 @@ import pandas as pd
 import pytest
 from hil_support import EmulatorProcess, config, wait_until
 
+from vafts_cosim.engine import make_engine
 from vafts_cosim.log import read_log
+from vafts_cosim.master.core import CompiledLoop
+from vafts_cosim.master.engine import PythonLoop
 from vafts_cosim.paper import PAPER_BAND
 from vafts_cosim.run import run_experiment
 
@@ -51,9 +59,30 @@ def positions(log: dict[str, pd.DataFrame]) -> np.ndarray:
     return log["/joint_states"].filter(like="position").to_numpy()
 
 
-def test_three_seconds_through_the_link_match_the_plant_fmu_until_a_timing_event(tmp_path):
+#: the two executors of a graph with a hardware link: the compiled core (default) and the Python loop
+EXECUTORS = ("engine.compiled=true", "engine.compiled=false")
+
+
+def vafts_sim(cwd: Path, port: int, *overrides: str) -> subprocess.Popen:
+    """``vafts-sim scenario=hardware_1khz engine=master graph=hil`` against the device on ``port``, into cwd/run."""
+    cmd = [sys.executable, "-m", "vafts_cosim", "scenario=hardware_1khz", "engine=master", "graph=hil"]
+    cmd += [f"link.port={port}", "hydra.run.dir=run", *overrides]
+    return subprocess.Popen(cmd, cwd=cwd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+
+
+@pytest.mark.parametrize(
+    ("overrides", "executor"),
+    [((), CompiledLoop), (("engine.compiled=false",), PythonLoop), (("link.loop=python",), PythonLoop)],
+)
+def test_a_graph_with_a_compiled_link_runs_in_the_compiled_core_by_default(overrides, executor):
+    engine = make_engine(config("engine=master", "graph=hil", *overrides))
+    assert type(engine.executor) is executor
+
+
+@pytest.mark.parametrize("executor", EXECUTORS)
+def test_three_seconds_through_the_link_match_the_plant_fmu_until_a_timing_event(tmp_path, executor):
     with EmulatorProcess(tmp_path / "device", *DEVICE) as device:
-        summary, log = hil(tmp_path, device.port, "sim.duration=3")
+        summary, log = hil(tmp_path, device.port, "sim.duration=3", executor)
         counts = device.stop()
     assert summary["status"] == "ok", summary["message"]
     timing = summary["link"]["plant"]
@@ -147,3 +176,53 @@ def test_killing_the_device_mid_run_ends_in_link_lost_with_a_readable_log(tmp_pa
     t = log["/joint_states"].index
     assert len(t) == steps + 1 and t[-1] == pytest.approx(steps * H)  # up to the instant the link was lost
     assert np.isfinite(positions(log)).all()
+
+
+def test_a_torque_beyond_the_abort_limit_stops_the_compiled_run_before_it_is_sent(tmp_path):
+    # the compiled core checks the record rules before the instant's step: the offending torque never leaves
+    # the host (the Python loop checks each record after its step: one such command leaves, docs/hardware-link.md).
+    # The controller's first torque (the reaching phase, ~0.4 N.m) is far beyond 0.01 N.m: instant 0 breaks it
+    with EmulatorProcess(tmp_path / "device", *DEVICE) as device:
+        summary, log = hil(tmp_path, device.port, "sim.duration=1", "sim.torque_abort=0.01")
+        counts = device.stop()
+    assert summary["status"] == "diverged" and "exceeds sim.torque_abort = 0.01" in summary["message"]
+    assert summary["steps"] == summary["link"]["plant"]["steps"] == 0
+    assert np.abs(log["/joint_states"].filter(like="effort").to_numpy()).max() > 0.01
+    assert "ticks" not in counts  # the device never ran a servo tick: no torque reached the plant
+
+
+@pytest.mark.parametrize("sig", [signal.SIGINT, signal.SIGTERM])
+def test_a_signal_stops_the_compiled_paced_run_with_its_log_whole(tmp_path, sig):
+    with EmulatorProcess(tmp_path / "device", *DEVICE) as device:
+        proc = vafts_sim(tmp_path, device.port, "sim.duration=30", *TOLERANT)
+        log_path = tmp_path / "run" / "run.mcap"
+        assert wait_until(lambda: log_path.exists() and log_path.stat().st_size > 64 * 1024, timeout=60.0)
+        proc.send_signal(sig)
+        err = proc.communicate(timeout=60)[1]
+        device.stop()
+    assert proc.returncode == 130, err
+    assert "Traceback" not in err
+    summary = json.loads((tmp_path / "run" / "summary.json").read_text())
+    assert summary["status"] == "interrupted" and "records_dropped" not in summary
+    steps = summary["steps"]
+    assert 0 < steps < 30000 and summary["link"]["plant"]["steps"] in (steps, steps + 1)
+    log = read_log(log_path)  # closed and whole: every record up to the last instant, in order
+    t = log["/joint_states"].index
+    assert len(t) == steps + 1 and t[-1] == pytest.approx(steps * H)
+    assert np.allclose(np.diff(t), H)
+
+
+def test_records_the_logger_could_not_take_are_counted_and_the_run_is_degraded(tmp_path):
+    # a ring of one record: the logger drains it every few ms, so the run's records overflow it; the run
+    # goes on (never waits for the logger) and its status says what the log lost
+    with EmulatorProcess(tmp_path / "device", *DEVICE) as device:
+        proc = vafts_sim(tmp_path, device.port, "sim.duration=0.5", "engine.ring=1", *TOLERANT)
+        err = proc.communicate(timeout=120)[1]
+        device.stop()
+    summary = json.loads((tmp_path / "run" / "summary.json").read_text())
+    assert proc.returncode == 3, err
+    dropped = summary["records_dropped"]
+    assert summary["status"] == "degraded" and f"{dropped} of 501 records were dropped" in summary["message"]
+    assert summary["link"]["plant"]["steps"] == summary["steps"] == 500  # the run itself completed
+    t = read_log(tmp_path / "run" / "run.mcap")["/joint_states"].index
+    assert len(t) == 501 - dropped and t[-1] == pytest.approx(0.5)  # the last record is always kept

@@ -2,8 +2,8 @@
 
 * engine=native: the fused loop (vafts_cosim.native.fused), for graphs of native blocks;
 * engine=master: the compiled core (vafts_cosim.master.core) where every block has C entry points
-  (FMUs, native blocks), else, or with ``engine.compiled=false``, the Python loop
-  (vafts_cosim.master.engine), the home of hardware links paced to wall-clock time.
+  (FMUs, native blocks, hardware links with ``link.loop=c``: the paced run in one C call), else, or
+  with ``engine.compiled=false``, the Python loop (vafts_cosim.master.engine).
 """
 
 from __future__ import annotations
@@ -75,7 +75,8 @@ def make_engine(cfg: DictConfig) -> Engine:
         return Engine(graph, schedule, FusedLoop(graph, schedule, h, int(cfg.engine.chunk), policy), "fused")
     components = instantiate(graph)
     if bool(cfg.engine.compiled) and c_entry_points(components):
-        return Engine(graph, schedule, CompiledLoop(schedule, components, h, policy, int(cfg.engine.chunk)), "compiled")
+        core = CompiledLoop(schedule, components, h, policy, int(cfg.engine.chunk), int(cfg.engine.ring))
+        return Engine(graph, schedule, core, "compiled")
     return Engine(graph, schedule, PythonLoop(schedule, components, h, policy), "python")
 
 

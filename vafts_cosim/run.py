@@ -33,6 +33,7 @@ from vafts_cosim.errors import LogWriteError
 from vafts_cosim.interrupts import StopRequest, handling, interrupt
 from vafts_cosim.log.writer import McapLog
 from vafts_cosim.master.component import elements
+from vafts_cosim.master.core import CompiledLoop
 from vafts_cosim.master.engine import PythonLoop, RecordSink
 from vafts_cosim.master.fmu import sha256
 from vafts_cosim.master.hardware import HardwareLink
@@ -219,9 +220,18 @@ def _t_max(cfg: DictConfig) -> float:
 
 def link_timing(engine: Engine) -> dict[str, dict[str, Any]]:
     """Each hardware link's timing (HardwareLink.timing) by block name; empty without links (which run in
-    the Python loop)."""
-    components = engine.executor.components if isinstance(engine.executor, PythonLoop) else []
+    the Python loop or the compiled core)."""
+    executor = engine.executor
+    components = executor.components if isinstance(executor, PythonLoop | CompiledLoop) else []
     return {c.name: t for c in components if isinstance(c, HardwareLink) and (t := c.timing()) is not None}
+
+
+def dropped_status(status: str, message: str, dropped: int, steps: int) -> tuple[str, str]:
+    """``degraded`` instead of ``ok`` when the paced compiled run dropped records its logger did not take in time."""
+    if status not in ("ok", "degraded") or not dropped:
+        return status, message
+    said = f"{dropped} of {steps + 1} records were dropped: the logger fell behind (engine.ring)"
+    return "degraded", f"{message}; {said}" if status == "degraded" else f"{message}, but {said}"
 
 
 def deadline_status(status: str, message: str, links: dict[str, dict[str, Any]]) -> tuple[str, str]:
@@ -312,6 +322,12 @@ def _run(cfg: DictConfig, out_dir: Path, quiet: bool, overrides: list[str], swep
             if links:
                 summary["link"] = links
                 summary["status"], summary["message"] = deadline_status(outcome.status, outcome.message, links)
+            dropped = engine.executor.dropped if isinstance(engine.executor, CompiledLoop) else 0
+            if dropped:
+                summary["records_dropped"] = dropped
+                summary["status"], summary["message"] = dropped_status(
+                    summary["status"], summary["message"], dropped, outcome.steps
+                )
         except KeyboardInterrupt:
             summary |= {"status": "interrupted", "message": "interrupted before the run started"}
         except LogWriteError as exc:

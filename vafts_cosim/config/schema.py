@@ -365,6 +365,8 @@ class EngineConfig:
     chunk: int = num("[1, inf)")
     # engine=master: run in the compiled core where every block has C entry points
     compiled: bool = True
+    # engine=master, a graph with a hardware link: records the paced run buffers for the logger
+    ring: int = num("[1, inf)", default=16384)
 
 
 @dataclass

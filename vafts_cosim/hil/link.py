@@ -15,7 +15,9 @@ step runs in ``link.loop``: ``c`` (default) calls ``vafts_link_step`` of ``c/rtl
 preallocated buffers (absolute deadlines, no allocation, the GIL released while it waits);
 ``python`` is the same exchange in Python (``select`` with relative timeouts, as before issue 13),
 kept as the baseline of ``benchmarks/bench_link.py``. Both keep their counts in one
-:class:`~vafts_cosim.hil.compiled.Link` struct.
+:class:`~vafts_cosim.hil.compiled.Link` struct. With ``link.loop=c`` the whole step (command,
+exchange, outputs) also runs inside the master's compiled core (:meth:`UdpLink.compiled_link`), the
+default of ``engine=master``: the paced run then never returns to Python (docs/hardware-link.md).
 """
 
 from __future__ import annotations
@@ -36,14 +38,14 @@ import casadi as ca
 import numpy as np
 from omegaconf import DictConfig
 
-from vafts_cosim.codegen import BufferedFunction, compile_functions
+from vafts_cosim.codegen import BufferedFunction, CompiledLibrary, compile_functions
 from vafts_cosim.errors import ComponentError, ConfigError
 from vafts_cosim.hil import compiled
 from vafts_cosim.hil.protocol import COMMAND, REJECT_REASONS, STATE, Command, CommandFlag, PacketReader, StateFlag
 from vafts_cosim.hil.realtime import RealtimeSection
 from vafts_cosim.layout import Field, Layout
 from vafts_cosim.master.component import Ports
-from vafts_cosim.master.hardware import HardwareLink, register_link
+from vafts_cosim.master.hardware import CompiledLink, HardwareLink, register_link
 from vafts_cosim.models.omni import PLANT_OUTPUT, PLANT_PARAMS, PLANT_STATE, plant_output, position_jacobian
 
 log = logging.getLogger(__name__)
@@ -67,13 +69,16 @@ _DATAGRAM = 2048  # larger than any packet, so an oversized datagram is read who
 _HELLO_EVERY = 0.02  # s: the handshake repeats its hello this often until the device answers
 
 
+_KINEMATICS = "link_kinematics"
+
+
 @functools.cache
-def _kinematics() -> ca.Function:
-    """``link_kinematics(x, force, p) -> (y, tau_ext)``: the plant's outputs at state x and J(q)^T force."""
+def _kinematics() -> CompiledLibrary:
+    """The library of ``link_kinematics(x, force, p) -> (y, tau_ext)``: the plant's outputs at x, J(q)^T force."""
     x, force, p = PLANT_STATE.symbol("x"), ca.SX.sym("force", 3), PLANT_PARAMS.symbol("p")
     jac = position_jacobian(x[:3], PLANT_PARAMS.split(p)["link_lengths"])
-    f = ca.Function("link_kinematics", [x, force, p], [plant_output(x, p), jac.T @ force])
-    return compile_functions([f], "link_kinematics").load(f.name())
+    f = ca.Function(_KINEMATICS, [x, force, p], [plant_output(x, p), jac.T @ force])
+    return compile_functions([f], _KINEMATICS)
 
 
 def _plant_parameters(name: str, parameters: Mapping[str, Any]) -> np.ndarray:
@@ -116,9 +121,10 @@ class UdpLink(HardwareLink):
         if not 0 <= self.max_miss_fraction <= 1 or not 0 <= self.spin < 1e-3:
             raise ConfigError(f"{name}: need 0 <= link.max_miss_fraction <= 1 and 0 <= link.spin < 1e-3 s")
         self.loop = link.loop.name
+        self.compiled = self.loop == "c"
         self.realtime = RealtimeSection(int(link.priority), link.cpus, "link")
-        self._lib = compiled.library() if self.loop == "c" else None
-        self._kin = BufferedFunction(_kinematics())
+        self._lib = compiled.library() if self.compiled else None
+        self._kin = BufferedFunction(_kinematics().load(_KINEMATICS))
         self._kin.args[2][:] = _plant_parameters(name, parameters)
         self._u = np.array(self.ports.input_start)
         self._out = np.zeros(len(self.outputs))
@@ -247,6 +253,11 @@ class UdpLink(HardwareLink):
     # --- Component ---------------------------------------------------------------------------------
 
     def initialize(self, t0: float) -> None:
+        """Connect and start a session (:meth:`connect`), then enter the real-time section for the run."""
+        self.connect(t0)
+        self.realtime.enter()  # the master's loop, from here to terminate
+
+    def connect(self, t0: float) -> None:
         """Connect, start a new session (handshake: hello until the device answers with its nonce)."""
         self.terminate()
         family, kind, proto, _, addr = socket.getaddrinfo(*self.address, type=socket.SOCK_DGRAM)[0]
@@ -262,7 +273,6 @@ class UdpLink(HardwareLink):
         self._t0 = self._t = t0
         self._slot0: float | None = None
         self._last_valid = 0.0
-        self.realtime.enter()  # the master's loop, from here to terminate
         give_up = time.perf_counter() + self.connect_timeout
         while not s.states:
             if time.perf_counter() > give_up:
@@ -287,8 +297,7 @@ class UdpLink(HardwareLink):
         tau = self._tau_np
         np.add(self._u[:3], self._kin.res[1], out=tau)
         if not np.isfinite(tau).all():
-            self._send(CommandFlag(0), t, np.zeros(3))
-            raise ComponentError(self.name, f"t = {t:.6g} s: torque command {tau.tolist()} is not finite", "diverged")
+            raise self._failure(compiled.LINK_DIVERGED, t)
         r = self._result
         if self._lib is not None:
             self._lib.vafts_link_step(self.state, t - self._t0, h, CommandFlag.ENABLE, self._tau, t, r)
@@ -301,11 +310,42 @@ class UdpLink(HardwareLink):
         if r.fresh:
             self._apply()  # else hold the last state
             if self._newest.flags & StateFlag.WATCHDOG:
-                raise self._lost(f"t = {t:.6g} s: the device's watchdog switched the torque off")
+                raise self._failure(compiled.LINK_WATCHDOG, t)
             if self._newest.flags & StateFlag.FAULT:
-                raise ComponentError(self.name, f"t = {t:.6g} s: the device reports a fault, torque off")
+                raise self._failure(compiled.LINK_FAULT, t)
         if r.status == compiled.LINK_LOST:
-            raise self._lost(f"t = {t:.6g} s: no valid state for link.timeout = {self.timeout:g} s")
+            raise self._failure(compiled.LINK_TIMEOUT, t)
+
+    def _failure(self, code: int, t: float) -> ComponentError:
+        """The error of a step that failed at ``t`` (``compiled.LINK_*``), the same from the Python and the C step."""
+        self._t = t
+        if code == compiled.LINK_DIVERGED:
+            self._send(CommandFlag(0), t, np.zeros(3))
+            tau = self._tau_np.tolist()
+            return ComponentError(self.name, f"t = {t:.6g} s: torque command {tau} is not finite", "diverged")
+        if code == compiled.LINK_FAULT:
+            return ComponentError(self.name, f"t = {t:.6g} s: the device reports a fault, torque off")
+        if code == compiled.LINK_WATCHDOG:
+            return self._lost(f"t = {t:.6g} s: the device's watchdog switched the torque off")
+        return self._lost(f"t = {t:.6g} s: no valid state for link.timeout = {self.timeout:g} s")
+
+    def compiled_link(self) -> CompiledLink:
+        """The step's C side over this link's struct and buffers (``link.loop=c``, after :meth:`connect`)."""
+        return CompiledLink(
+            link=ctypes.addressof(self.state),
+            library=_kinematics(),
+            kinematics=_KINEMATICS,
+            args=tuple(self._kin.args),
+            res=tuple(self._kin.res),
+            outputs=self._out,
+            tau=ctypes.addressof(self._tau),
+            result=ctypes.addressof(self._result),
+            extra_at=tuple(PLANT_OUTPUT.size + _AT[f.name] for f in LINK_OUTPUT.fields),
+            t0=self._t0,
+            rejected=self.reader.rejected_total,
+            realtime=self.realtime,
+            failure=self._failure,
+        )
 
     @property
     def rejected_total(self) -> int:

@@ -4,8 +4,8 @@ Executors (this loop, the compiled core, the fused native engine) produce blocks
 per instant k = 0 .. N (the last one, t = N h, after the last step), and hand every row to a sink;
 the log keeps its decimation grid plus the last row (:class:`~vafts_cosim.run.Decimate`). The stop
 policy's record rules are checked on every block by :func:`deliver`; step failures end the run
-through :func:`~vafts_cosim.stop.failure_outcome`. This loop is the one for graphs with a hardware
-link (paced to wall-clock time) or with ``engine.compiled=false``.
+through :func:`~vafts_cosim.stop.failure_outcome`. This loop is the one for ``engine.compiled=false``
+and for hardware links whose step has no compiled side (``link.loop=python``).
 """
 
 from __future__ import annotations

@@ -10,12 +10,16 @@ from __future__ import annotations
 import importlib
 from abc import abstractmethod
 from collections.abc import Callable, Mapping
+from contextlib import AbstractContextManager
+from dataclasses import dataclass
 from typing import Any
 
+import numpy as np
 from omegaconf import DictConfig
 
 from vafts_cosim.blocks import block
-from vafts_cosim.errors import ConfigError
+from vafts_cosim.codegen.compile import CompiledLibrary
+from vafts_cosim.errors import ComponentError, ConfigError
 from vafts_cosim.layout import Layout
 from vafts_cosim.master.component import Component, Ports
 
@@ -25,6 +29,37 @@ def plant_ports(parameters: Mapping[str, Any]) -> Ports:
     plant = block("plant")
     inputs = plant.input_names
     return Ports(inputs, plant.output_names, tuple(float(parameters.get(n, 0.0)) for n in inputs), {})
+
+
+@dataclass(frozen=True)
+class CompiledLink:
+    """A link's step in the compiled core (master/c/core.c, KIND_LINK), over the link's own buffers.
+
+    The core's step is the link's ``step`` in C: ``tau = u[:3] + J(q)^T u[3:]`` by the kinematics
+    function, ``vafts_link_step`` on the link struct, the outputs from the newest state when one came.
+    """
+
+    #: address of the link's ``vafts_link`` struct (vafts_cosim/hil/c/rtlink.h), after its handshake
+    link: int
+    #: ``kinematics`` of ``library``: (x = q, q'; force; plant parameters) -> (plant outputs, J(q)^T force)
+    library: CompiledLibrary
+    kinematics: str
+    #: its argument and result buffers (the parameters set), which the C step uses as the link's own step does
+    args: tuple[np.ndarray, ...]
+    res: tuple[np.ndarray, ...]
+    #: the link's outputs (what get_outputs returns), the command and the step result the C step writes
+    outputs: np.ndarray
+    tau: int
+    result: int
+    #: positions of the link's own outputs among ``outputs``, in core.c's AT_* order
+    extra_at: tuple[int, ...]
+    t0: float
+    #: datagrams rejected before the run (counted outside the struct)
+    rejected: int
+    #: entered by the thread that paces the run (SCHED_FIFO and affinity are per thread)
+    realtime: AbstractContextManager[Any]
+    #: the error of a failed C step: (core.c LINK_* code, t) -> ComponentError, worded as the link's step
+    failure: Callable[[int, float], ComponentError]
 
 
 class HardwareLink(Component):
@@ -43,9 +78,20 @@ class HardwareLink(Component):
         """Outputs of the link beyond the plant's (its timing, the device's status), declared without a device."""
         return Layout(())
 
+    #: whether its step can run in the compiled core (then :meth:`connect` and :meth:`compiled_link` exist)
+    compiled = False
+
     @abstractmethod
     def initialize(self, t0: float) -> None:
         """Open the transport and wait for the device's first state."""
+
+    def connect(self, t0: float) -> None:
+        """:meth:`initialize` without entering a real-time section (the compiled core's paced thread enters it)."""
+        raise NotImplementedError(f"{type(self).__name__} does not run in the compiled core")
+
+    def compiled_link(self) -> CompiledLink:
+        """The C side of its step, after :meth:`connect`."""
+        raise NotImplementedError(f"{type(self).__name__} does not run in the compiled core")
 
     def timing(self) -> dict[str, Any] | None:
         """The run's timing for summary.json: ``steps``, ``missed_steps``, ``miss_fraction``, ``max_miss_fraction``, ...
