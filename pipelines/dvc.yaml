@@ -98,6 +98,10 @@ stages:
         - vafts_cosim/fixed_time
         - vafts_cosim/fmu/__init__.py
         - vafts_cosim/fmu/archive.py
+        - vafts_cosim/hil/__init__.py
+        - vafts_cosim/hil/c
+        - vafts_cosim/hil/compiled.py
+        - vafts_cosim/hil/protocol.py
         - vafts_cosim/interrupts.py
         - vafts_cosim/layout.py
         - vafts_cosim/log
