@@ -41,6 +41,7 @@ def emulator_thread(cfg: DictConfig) -> Iterator[DeviceEmulator]:
     finally:
         stop.set()
         thread.join(5)
+        assert not thread.is_alive(), "the emulator did not stop"
         emulator.close()
 
 

@@ -31,9 +31,10 @@ LIMIT = 0.4455  # N.m, conf/device/emulator.yaml
 THREADED = ("device.plant=native", "device.watchdog=0.2")
 
 
-@pytest.fixture
-def device():
-    with emulator_thread(config(*THREADED)) as emulator:
+@pytest.fixture(params=["c", "python"])
+def device(request: pytest.FixtureRequest):
+    """The emulator in a thread with either servo loop (``device.loop``), and a host."""
+    with emulator_thread(config(*THREADED, f"device.loop={request.param}")) as emulator:
         host = Host(emulator.address)
         yield emulator, host
         host.close()
@@ -43,6 +44,11 @@ def _resealed(data: bytes, offset: int, value: bytes) -> bytes:
     """``data`` with ``value`` written at ``offset`` and a correct CRC again."""
     body = data[:offset] + value + data[offset + len(value) : -4]
     return body + struct.pack("<I", zlib.crc32(body))
+
+
+def reader_counts(emulator: DeviceEmulator) -> dict[str, int]:
+    """The emulator's accepted and rejected-by-reason command counts."""
+    return {k: v for k, v in emulator.stats().items() if k == "accepted" or k.startswith("rejected_")}
 
 
 def _counts(**nonzero: int) -> dict[str, int]:
@@ -56,8 +62,8 @@ def test_a_hello_answers_with_the_initial_state_and_a_nonce_and_starts_nothing(d
     q0 = config().scenario.q0
     assert state.q == pytest.approx([float(q) for q in q0]) and state.qd == (0.0, 0.0, 0.0)
     assert state.echo == 1 and state.time == 0.0 and not state.flags & StateFlag.ENABLED
-    assert state.session == host.session and state.nonce == emulator.nonce != 0
-    assert not emulator.running and emulator.counts["ticks"] == 0
+    assert state.session == host.session and state.nonce == emulator.view().nonce != 0
+    assert not emulator.view().running and emulator.stats().get("ticks", 0) == 0
 
 
 def test_malformed_and_replayed_commands_are_rejected_and_counted(device):
@@ -68,8 +74,8 @@ def test_malformed_and_replayed_commands_are_rejected_and_counted(device):
         host.sock.send(bad)
     host.sock.send(good)  # replayed
     assert host.states(0.1) == []
-    assert wait_until(lambda: sum(emulator.reader.counts().values()) == 7)
-    assert emulator.reader.counts() == _counts(accepted=1, size=2, magic=1, version=1, checksum=1, stale=1)
+    assert wait_until(lambda: sum(reader_counts(emulator).values()) == 7)
+    assert reader_counts(emulator) == _counts(accepted=1, size=2, magic=1, version=1, checksum=1, stale=1)
 
 
 def test_unknown_flag_bits_a_reserved_field_and_session_zero_are_rejected_and_counted(device):
@@ -84,9 +90,10 @@ def test_unknown_flag_bits_a_reserved_field_and_session_zero_are_rejected_and_co
         _resealed(enable, at["session"], struct.pack("<I", 0)),
     ):
         host.sock.send(bad)
-    assert wait_until(lambda: emulator.reader.rejected_total == 4)
-    assert emulator.reader.counts() == _counts(accepted=2, flags=3, session=1)
-    assert emulator.session == host.session  # session 0 neither took over nor started anything
+    assert wait_until(lambda: sum(v for k, v in reader_counts(emulator).items() if k != "accepted") == 4)
+    # every hello the host sent until the answer came (one, unless the emulator was slow to start), the enable
+    assert reader_counts(emulator) == _counts(accepted=host.sequence, flags=3, session=1)
+    assert emulator.view().session == host.session  # session 0 neither took over nor started anything
 
 
 def test_an_enable_copied_from_an_earlier_session_does_not_start_a_new_one(device):
@@ -99,25 +106,26 @@ def test_an_enable_copied_from_an_earlier_session_does_not_start_a_new_one(devic
     later = Host(emulator.address, session=0xB0B)  # the next run of the host: a new session
     later.hello()
     later.command(enable=False)
-    assert wait_until(lambda: emulator.session == later.session and not emulator.running)
-    sessions, ticks = emulator.counts["sessions"], emulator.counts["ticks"]
+    assert wait_until(lambda: emulator.view().session == later.session and not emulator.view().running)
+    sessions, ticks = emulator.stats()["sessions"], emulator.stats().get("ticks", 0)
     replay = Host(emulator.address)
     replay.sock.send(recorded[1])  # alone: another session's nonce, so it cannot start one
     assert replay.states(0.1) == []
-    assert wait_until(lambda: emulator.reader.rejected["nonce"] == 1)
-    assert emulator.session == later.session and emulator.counts["sessions"] == sessions
+    assert wait_until(lambda: emulator.stats()["rejected_nonce"] == 1)
+    assert emulator.view().session == later.session and emulator.stats()["sessions"] == sessions
     replay.sock.send(recorded[0])  # with the hello first: a new session, but with a fresh nonce ...
     answer = replay.answer()
     assert (
         answer is not None
         and answer.session == host.session
         and answer.nonce not in (host.nonce, 0)
-        and emulator.counts["sessions"] == sessions + 1
+        and emulator.stats()["sessions"] == sessions + 1
     )
     replay.sock.send(recorded[1])  # ... which the recorded command does not carry
     assert replay.states(0.1) == []
-    assert wait_until(lambda: emulator.reader.rejected["nonce"] == 2)
-    assert not emulator.running and emulator.counts["ticks"] == ticks and emulator.applied.tolist() == [0.0, 0.0, 0.0]
+    assert wait_until(lambda: emulator.stats()["rejected_nonce"] == 2)
+    view = emulator.view()
+    assert not view.running and emulator.stats().get("ticks", 0) == ticks and view.applied == (0.0, 0.0, 0.0)
     later.close()
     replay.close()
 
@@ -128,10 +136,10 @@ def test_a_command_replayed_within_its_session_is_stale(device):
     host.drive((0.0, 0.0, 0.0), 0.01)
     old = host.command((0.3, 0.3, 0.3))
     host.command(enable=False)
-    assert wait_until(lambda: not emulator.running)
+    assert wait_until(lambda: not emulator.view().running)
     host.sock.send(old)
-    assert wait_until(lambda: emulator.reader.rejected["stale"] == 1)
-    assert not emulator.running
+    assert wait_until(lambda: emulator.stats()["rejected_stale"] == 1)
+    assert not emulator.view().running
 
 
 def test_an_enable_without_the_nonce_is_rejected(device):
@@ -140,22 +148,22 @@ def test_an_enable_without_the_nonce_is_rejected(device):
     host.command((0.3, 0.3, 0.3), nonce=0)  # enabling in a hello
     host.command((0.3, 0.3, 0.3), nonce=host.nonce ^ 1)
     assert host.states(0.05) == []
-    assert wait_until(lambda: emulator.reader.rejected["nonce"] == 2)
-    assert not emulator.running and emulator.counts["ticks"] == 0
+    assert wait_until(lambda: emulator.stats()["rejected_nonce"] == 2)
+    assert not emulator.view().running and emulator.stats().get("ticks", 0) == 0
 
 
 def test_torque_is_saturated_at_the_device_limits(device):
     emulator, host = device
     states = host.drive((1.0, -0.2, -5.0), 0.03)
     assert states and all(s.flags & StateFlag.SATURATED and s.flags & StateFlag.ENABLED for s in states[1:])
-    np.testing.assert_array_equal(emulator.applied, [LIMIT, -0.2, -LIMIT])
-    assert emulator.counts["saturated_ticks"] >= len(states) - 1
+    np.testing.assert_array_equal(emulator.view().applied, [LIMIT, -0.2, -LIMIT])
+    assert emulator.stats()["saturated_ticks"] >= len(states) - 1
 
 
 def test_watchdog_zeroes_torque_and_stays_off_for_the_session(device):
     emulator, host = device
     driven = host.drive((0.05, 0.05, 0.05), 0.03)
-    assert emulator.applied.tolist() == [0.05, 0.05, 0.05], (len(driven), emulator.tripped, emulator.counts)
+    assert list(emulator.view().applied) == [0.05, 0.05, 0.05], (len(driven), emulator.view().tripped, emulator.stats())
     silent = host.sent_at  # the watchdog counts from the last command (a stalled host sent it early)
     tripped: list[State] = []
     while not tripped and time.monotonic() - silent < emulator.watchdog + 5.0:
@@ -163,12 +171,12 @@ def test_watchdog_zeroes_torque_and_stays_off_for_the_session(device):
     assert tripped, "the watchdog never tripped"
     # not before the watchdog period; the upper bound only says it tripped (a loaded machine stalls this process)
     assert emulator.watchdog <= time.monotonic() - silent
-    assert not tripped[0].flags & StateFlag.ENABLED and emulator.applied.tolist() == [0.0, 0.0, 0.0]
-    assert emulator.counts["watchdog_trips"] == 1
+    assert not tripped[0].flags & StateFlag.ENABLED and list(emulator.view().applied) == [0.0, 0.0, 0.0]
+    assert emulator.stats()["watchdog_trips"] == 1
     # the device keeps ticking with zero torque: commands of the same session do not switch it back on
     later = host.drive((0.05, 0.05, 0.05), 0.02)
     assert later and all(s.flags & StateFlag.WATCHDOG for s in later)
-    assert emulator.applied.tolist() == [0.0, 0.0, 0.0]
+    assert list(emulator.view().applied) == [0.0, 0.0, 0.0]
 
 
 def test_a_second_host_cannot_take_over_a_running_device(device):
@@ -177,8 +185,9 @@ def test_a_second_host_cannot_take_over_a_running_device(device):
     intruder = Host(emulator.address, session=0xBAD)
     intruder.command((0.4, 0.4, 0.4))
     host.drive((0.0, 0.0, 0.0), 0.01)
-    assert wait_until(lambda: emulator.counts["foreign_session"] == 1) and emulator.session == host.session
-    assert emulator.applied.tolist() == [0.0, 0.0, 0.0]
+    assert wait_until(lambda: emulator.stats().get("foreign_session", 0) == 1)
+    assert emulator.view().session == host.session
+    assert list(emulator.view().applied) == [0.0, 0.0, 0.0]
     intruder.close()
 
 
@@ -187,11 +196,11 @@ def test_a_new_session_starts_the_plant_from_the_initial_state(device):
     moved = host.drive((0.2, 0.2, 0.2), 0.05)[-1]
     host.command(enable=False)  # end of session: torque off, device idle
     host.states(0.02)
-    assert wait_until(lambda: not emulator.running)
+    assert wait_until(lambda: not emulator.view().running)
     fresh = Host(emulator.address, session=0xF00D)
     state = fresh.hello()
     assert state.q != moved.q and state.q == pytest.approx([float(q) for q in config().scenario.q0])
-    assert emulator.counts["sessions"] == 2
+    assert emulator.stats()["sessions"] == 2
     fresh.close()
 
 
@@ -227,8 +236,8 @@ def test_a_pulled_cable_silences_the_device_and_its_watchdog_zeroes_torque():
         host = Host(emulator.address)
         before = host.drive((0.05, 0.05, 0.05), 0.05, patience=0.1)  # the device falls silent at 0.02 s
         assert before and host.drive((0.05, 0.05, 0.05), 0.1, patience=0.0) == []  # nothing comes back any more
-        assert wait_until(lambda: emulator.tripped)  # device.watchdog after the last command that got through
-        assert emulator.applied.tolist() == [0.0, 0.0, 0.0]
+        assert wait_until(lambda: emulator.view().tripped)  # device.watchdog after the last command that got through
+        assert list(emulator.view().applied) == [0.0, 0.0, 0.0]
         assert emulator.rx.dropped > 0
         host.close()
 

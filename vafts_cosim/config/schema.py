@@ -322,6 +322,8 @@ class DeviceConfig:
     end_stops: bool = MISSING
     # busy-wait this long [s] before each servo tick (after sleeping to an absolute deadline; at most half a period)
     spin: float = num("[0, inf)")
+    # the emulator's servo loop: c (vafts_cosim/hil/c/rtlink.c) or python (the baseline; any injected fault)
+    loop: LinkLoop = MISSING
     faults: FaultConfig = field(default_factory=FaultConfig)
 
 

@@ -70,6 +70,57 @@ class Link(ctypes.Structure):
     )
 
 
+_i64, _u64, _f64 = ctypes.c_int64, ctypes.c_uint64, ctypes.c_double
+#: why ``vafts_device_serve`` returned (VAFTS_DEVICE_*)
+DEVICE_STOP, DEVICE_SESSION, DEVICE_WATCHDOG, DEVICE_PARKED, DEVICE_FAULT = 0, 1, 2, 3, 4
+#: the device loop's counters, named as DeviceEmulator's counts
+DEVICE_COUNTS = (
+    "sessions",
+    "ticks",
+    "held_ticks",
+    "late_ticks",
+    "saturated_ticks",
+    "watchdog_trips",
+    "foreign_session",
+    "send_errors",
+)
+
+
+class Device(ctypes.Structure):
+    """``vafts_device``: the emulator's servo loop in C (rtlink.h documents every field)."""
+
+    _fields_ = (
+        ("fd", _i64),
+        *((name, _f64) for name in ("period", "watchdog", "window", "park_after", "idle_poll")),
+        ("spin_ns", _i64),
+        ("limit", _d3),
+        ("end_stops", _i64),
+        ("stop_map", _f64 * 9),
+        ("lower", _d3),
+        ("upper", _d3),
+        ("margin", _f64),
+        *((name, ctypes.c_void_p) for name in ("core", "failure", "tick", "read")),
+        ("bus", ctypes.POINTER(ctypes.c_double)),
+        ("torque_slot", _i64 * 3),
+        ("nonce", _u64),
+        *((name, _i64) for name in ("session", "echo", "last_sequence", "sequence", "ticks")),
+        *((name, _i64) for name in ("running", "tripped", "fault", "saturated", "pending", "has_command", "dirty")),
+        ("answer", _i64),
+        ("tau", _d3),
+        ("applied", _d3),
+        ("x", _f64 * 6),
+        ("bad_x", _f64 * 6),
+        ("next_tick", _f64),
+        ("last_command", _f64),
+        ("accepted", _u64),
+        ("rejected", _u64 * len(REJECT_REASONS)),
+        *((name if name != "ticks" else "n_ticks", _u64) for name in DEVICE_COUNTS),
+        ("host", ctypes.c_uint8 * 128),
+        ("host_len", _i64),
+        ("stop", _i64),
+    )
+
+
 class StepResult(ctypes.Structure):
     """``vafts_step_result``: what one step did."""
 
@@ -122,7 +173,12 @@ def library() -> ctypes.CDLL:
     lib.vafts_command_encode.restype = ctypes.c_size_t
     lib.vafts_wait.argtypes = (ctypes.c_int32, ctypes.c_int64, ctypes.c_int64)
     lib.vafts_wait.restype = ctypes.c_int32
-    lib.vafts_link_size.restype = ctypes.c_size_t
-    if lib.vafts_link_size() != ctypes.sizeof(Link):
-        raise RuntimeError(f"{path}: sizeof(vafts_link) {lib.vafts_link_size()} != ctypes mirror {ctypes.sizeof(Link)}")
+    lib.vafts_device_serve.argtypes = (ctypes.POINTER(Device),)
+    lib.vafts_device_serve.restype = ctypes.c_int32
+    lib.vafts_device_stop.argtypes = (ctypes.POINTER(Device),)
+    lib.vafts_device_stop.restype = None
+    for size, mirror in ((lib.vafts_link_size, Link), (lib.vafts_device_size, Device)):
+        size.restype = ctypes.c_size_t
+        if size() != ctypes.sizeof(mirror):
+            raise RuntimeError(f"{path}: sizeof of {mirror.__name__} {size()} != ctypes mirror {ctypes.sizeof(mirror)}")
     return lib

@@ -21,14 +21,22 @@ pace. So the device follows its host's cadence (answering within the transport t
 real time when the host is late or silent, and never ticks faster than once per (1 - window) periods.
 When the emulator itself was not scheduled for over a period, its device pauses (no burst of ticks).
 
-The loop waits for the next datagram or deadline in ``vafts_wait`` of ``c/rtlink.c`` (absolute
-deadline, a ``device.spin`` busy-wait before it) inside a real-time section (``device.priority``,
-``device.cpus``, collector frozen).
+``device.loop=c`` (default): the servo loop is ``vafts_device_serve`` of ``c/rtlink.c``, on a thread
+of its own inside a real-time section (``device.priority``, ``device.cpus``, collector frozen): it
+waits for the next datagram or tick (``vafts_wait``: absolute deadline, a ``device.spin`` busy-wait
+before it), validates and answers each command, and steps the plant in the master's compiled core
+(the plant FMU's own ``fmi2*`` calls or the native plant's generated functions, ``vafts_core_tick``),
+returning to Python only to reset the plant for a new session, to log the watchdog, a park or a
+fault, and to stop. ``device.loop=python`` is the same loop in Python (the baseline), which also runs
+every config with injected faults (``device.faults``: the loss, delay, jitter and disconnect queues
+are Python's).
 """
 
 from __future__ import annotations
 
+import contextlib
 import copy
+import ctypes
 import heapq
 import itertools
 import json
@@ -40,6 +48,7 @@ import threading
 import time
 from collections import Counter
 from collections.abc import Iterator
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
@@ -54,13 +63,23 @@ from vafts_cosim.config.packing import block_parameters
 from vafts_cosim.config.validate import validate
 from vafts_cosim.errors import ComponentError, ConfigError, fail
 from vafts_cosim.hil import compiled
-from vafts_cosim.hil.protocol import COMMAND, STATE, Command, CommandFlag, PacketReader, State, StateFlag
+from vafts_cosim.hil.protocol import (
+    COMMAND,
+    REJECT_REASONS,
+    STATE,
+    Command,
+    CommandFlag,
+    PacketReader,
+    State,
+    StateFlag,
+)
 from vafts_cosim.hil.realtime import RealtimeSection
-from vafts_cosim.master.component import Component
-from vafts_cosim.master.fmu import FmuComponent
-from vafts_cosim.master.graph import fmu_block, native_block
-from vafts_cosim.master.native import NativeBlock
+from vafts_cosim.master.core import CompiledLoop
+from vafts_cosim.master.graph import GraphBlock, GraphSpec, fmu_block, native_block
+from vafts_cosim.master.instances import component
+from vafts_cosim.master.schedule import lower
 from vafts_cosim.models.omni import STOP_MAP
+from vafts_cosim.stop import StopPolicy
 
 log = logging.getLogger("vafts-device")
 
@@ -101,8 +120,8 @@ class Impairment:
         return self._queue[0][0] if self._queue else float("inf")
 
 
-def device_plant(cfg: DictConfig) -> Component:
-    """The emulated plant with the scenario's parameters: the plant FMU (built when missing) or the CasADi plant.
+def device_plant(cfg: DictConfig) -> GraphBlock:
+    """The emulated plant's block with the scenario's parameters: the plant FMU (built when missing) or native.
 
     ``device.end_stops`` switches the Omni's mechanical end stops of the plant model on (docs/model.md D20),
     whatever ``plant.end_stops.enabled`` says for a simulated plant: the device has them.
@@ -111,7 +130,7 @@ def device_plant(cfg: DictConfig) -> Component:
     cfg.plant.end_stops.enabled = bool(cfg.device.end_stops)
     params = block_parameters(cfg, "plant")
     if cfg.device.plant.name == "native":
-        return NativeBlock(native_block("device", block("plant"), 1, params))
+        return native_block("device", block("plant"), 1, params)
     path = Path(cfg.device.fmu)
     if not path.exists():
         from vafts_cosim.fmu.build import build_fmus
@@ -119,7 +138,18 @@ def device_plant(cfg: DictConfig) -> Component:
         built = build_fmus()["plant"]
         if built != path:
             raise ConfigError(f"device.fmu: {path} does not exist")
-    return FmuComponent(fmu_block("device", path, 1, params))
+    return fmu_block("device", path, 1, params)
+
+
+@dataclass(frozen=True)
+class DeviceView:
+    """What a device is doing: its session, nonce, servo state and the torques it applies."""
+
+    session: int
+    nonce: int
+    running: bool
+    tripped: bool
+    applied: tuple[float, float, float]
 
 
 class DeviceEmulator:
@@ -137,10 +167,17 @@ class DeviceEmulator:
             raise ConfigError(f"device.spin: need a busy-wait >= 0 s, got {d.spin}")
         self.spin = min(float(d.spin), self.period / 2)  # at most half a servo period
         self.realtime = RealtimeSection(int(d.priority), d.cpus, "device")
-        self._wait = compiled.library().vafts_wait
+        faults = d.faults
+        injected = bool(faults.loss or faults.delay or faults.jitter) or faults.disconnect_after is not None
+        #: the servo loop in C (device.loop=c without injected faults) or in Python
+        self.loop = "python" if injected else d.loop.name
+        self._lib = compiled.library()
+        self._wait = self._lib.vafts_wait
         self.sock = self._bind(str(cfg.link.address), int(cfg.link.port))
+        self._plant_block = device_plant(cfg)
+        self._plant_core: CompiledLoop | None = None
         try:
-            self.plant = device_plant(cfg)
+            self.plant = component(self._plant_block)
             self.plant.initialize(0.0)
         except BaseException:
             self.sock.close()
@@ -148,6 +185,22 @@ class DeviceEmulator:
         self._x = np.array(self.plant.get_outputs(0.0)[:6])
         stops = cfg.plant.end_stops
         self.stops = (np.asarray(stops.lower, float), np.asarray(stops.upper, float)) if d.end_stops else None
+        self._error: BaseException | None = None
+        self.device = compiled.Device(
+            fd=self.sock.fileno(),
+            period=self.period,
+            watchdog=self.watchdog,
+            window=self.window,
+            park_after=_PARK_AFTER,
+            idle_poll=_IDLE_POLL,
+            spin_ns=round(self.spin * 1e9),
+            end_stops=int(self.stops is not None),
+            margin=STOP_MARGIN,
+        )
+        self.device.limit[:] = self.limit
+        self.device.stop_map[:] = STOP_COORDINATES.ravel()
+        if self.stops is not None:
+            self.device.lower[:], self.device.upper[:] = self.stops
         self._u = np.zeros(6)  # plant inputs: the applied torques, no external force
         self.reader = PacketReader(COMMAND)
         self.counts: Counter[str] = Counter()
@@ -342,10 +395,74 @@ class DeviceEmulator:
                 self.counts["send_errors"] += 1
 
     def serve(self, stop: threading.Event | None = None) -> None:
-        """Serve until ``stop`` is set (or forever): receive, tick at the servo period, send."""
-        with self.realtime:
-            while stop is None or not stop.is_set():
-                self._serve_once()
+        """Serve until ``stop`` is set (or forever, or a KeyboardInterrupt): receive, tick at the servo period, send.
+
+        With ``loop == "c"`` the servo loop runs on a thread of its own while this one waits for ``stop``
+        or a signal; it is told to stop and joined before this returns or raises.
+        """
+        if self.loop == "python":
+            with self.realtime:
+                while stop is None or not stop.is_set():
+                    self._serve_once()
+            return
+        if self._plant_core is None:
+            self._open_plant_core()
+        self._error, self.device.stop = None, 0
+        servo = threading.Thread(target=self._serve_compiled, name="vafts-device-servo")
+        servo.start()
+        try:
+            while servo.is_alive() and (stop is None or not stop.is_set()):
+                servo.join(_IDLE_POLL)
+        finally:
+            self._lib.vafts_device_stop(self.device)
+            while servo.is_alive():  # a second signal meanwhile must not leave the servo loop running
+                with contextlib.suppress(KeyboardInterrupt):
+                    servo.join()
+        if self._error is not None:
+            raise self._error
+
+    def _open_plant_core(self) -> None:
+        """The plant in the master's compiled core (one block, its inputs free), read at instant 0, for the C loop."""
+        graph = GraphSpec("device", (self._plant_block,), ())
+        schedule, policy = lower(graph, "gauss_seidel"), StopPolicy(graph.signals, {})
+        self._plant_core = CompiledLoop(schedule, [self.plant], self.period, policy)
+        core, failure, tick, read = self._plant_core.open()
+        d = self.device
+        d.core, d.failure = ctypes.addressof(core), ctypes.addressof(failure)
+        d.tick, d.read, d.bus = tick, read, core.bus
+        d.torque_slot[:] = self._plant_core.s.input_slots[0][:3].tolist()
+        self._plant_failure = failure
+        if self._plant_core.lib.vafts_core_read(ctypes.byref(core), 0, ctypes.byref(failure)):
+            raise ComponentError("device", self._plant_core.failure(failure).message)
+
+    def _serve_compiled(self) -> None:
+        """The C servo loop (``vafts_device_serve``), with what it returns for: a session's plant reset, logs."""
+        try:
+            with self.realtime:
+                while (event := self._lib.vafts_device_serve(self.device)) != compiled.DEVICE_STOP:
+                    self._event(event)
+        except BaseException as exc:  # re-raised by serve()
+            self._error = exc
+
+    def _event(self, event: int) -> None:
+        """What the C loop returned for: reset the plant for a new session, or log the watchdog, a park, a fault."""
+        d = self.device
+        if event == compiled.DEVICE_SESSION:
+            if d.dirty:
+                self.plant.terminate()
+                self.plant.initialize(0.0)
+                self._open_plant_core()
+                d.dirty = 0
+            log.info("session %08x started", d.session)
+        elif event == compiled.DEVICE_WATCHDOG:
+            log.warning("watchdog: no valid command for %.0f ms, torque off", 1e3 * (time.monotonic() - d.last_command))
+        elif event == compiled.DEVICE_PARKED:
+            log.info("no host for %.1f s after the watchdog: parked", _PARK_AFTER)
+        elif event == compiled.DEVICE_FAULT:
+            assert self._plant_core is not None
+            failure = self._plant_failure
+            said = self._plant_core.failure(failure).message if failure.block >= 0 else self._invalid(np.array(d.bad_x))
+            log.error("plant fault, torque off: %s", said)
 
     def _serve_once(self) -> None:
         """Wait for the next event (datagram, tick, queued delivery), then handle what is due."""
@@ -361,14 +478,25 @@ class DeviceEmulator:
             self._tick(now)
         self._transmit(now)
 
+    def view(self) -> DeviceView:
+        """Session, nonce, running, watchdog and applied torques, of either loop (read while it serves)."""
+        if self.loop == "python":
+            applied = (float(self.applied[0]), float(self.applied[1]), float(self.applied[2]))
+            return DeviceView(self.session, self.nonce, self.running, self.tripped, applied)
+        d = self.device
+        applied = (d.applied[0], d.applied[1], d.applied[2])
+        return DeviceView(d.session, d.nonce, bool(d.running), bool(d.tripped), applied)
+
     def stats(self) -> dict[str, int]:
-        """Ticks, sessions, watchdog trips, injected drops and the command reader's counts."""
-        return {
-            **self.counts,
-            "dropped_rx": self.rx.dropped,
-            "dropped_tx": self.tx.dropped,
-            **self.reader.counts(),
-        }
+        """Ticks, sessions, watchdog trips, injected drops and the command reader's counts (of either loop)."""
+        if self.loop == "python":
+            return {**self.counts, "dropped_rx": self.rx.dropped, "dropped_tx": self.tx.dropped, **self.reader.counts()}
+        d = self.device
+        counts = {name: getattr(d, "n_ticks" if name == "ticks" else name) for name in compiled.DEVICE_COUNTS}
+        # as the Python loop's Counter: a count appears once it happened, the per-tick ones with the first tick
+        shown = {k: v for k, v in counts.items() if v or (d.n_ticks and k in ("held_ticks", "saturated_ticks"))}
+        rejected = {f"rejected_{r}": d.rejected[i] for i, r in enumerate(REJECT_REASONS)}
+        return {**shown, "dropped_rx": 0, "dropped_tx": 0, "accepted": d.accepted, **rejected}
 
     def close(self) -> None:
         """Release the plant and the socket."""
@@ -407,7 +535,8 @@ def _app(cfg: DictConfig) -> None:
     faults = dict(cfg.device.faults)
     print(
         f"vafts-device: {cfg.device.plant.name} plant on udp://{host}:{port}, period {emulator.period * 1e3:g} ms, "
-        f"watchdog {emulator.watchdog * 1e3:g} ms, torque limit {emulator.limit.tolist()} N.m, faults {faults}",
+        f"watchdog {emulator.watchdog * 1e3:g} ms, torque limit {emulator.limit.tolist()} N.m, faults {faults}, "
+        f"servo loop {emulator.loop}",
         flush=True,
     )
     run(emulator)

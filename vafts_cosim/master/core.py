@@ -325,6 +325,14 @@ class CompiledLoop:
         self._fns[b] = fn
         return block
 
+    def open(self) -> tuple[Core, Failure, int, int]:
+        """The C tables over the initialized components for a caller that ticks them from C: the core, its
+        failure record and the addresses of ``vafts_core_tick(core, k, failure)`` and ``vafts_core_read``."""
+        self._keep = _Keep()
+        self._core = self._tables(self._keep)
+        tick, read = (ctypes.cast(getattr(self.lib, n), c_void_p).value for n in ("vafts_core_tick", "vafts_core_read"))
+        return self._core, Failure(), int(tick or 0), int(read or 0)
+
     def _link(self, b: int, comp: HardwareLink, keep: _Keep) -> Block:
         """The table entry of a hardware link (connected already): its step in C over the link's own buffers."""
         s, c = self.s, comp.compiled_link()
@@ -398,7 +406,7 @@ class CompiledLoop:
         )
         return core
 
-    def _failure(self, f: Failure) -> Outcome:
+    def failure(self, f: Failure) -> Outcome:
         """The outcome of a failed call, worded as the Python loop words it."""
         comp = self.components[f.block]
         k = int(f.k)
@@ -470,7 +478,7 @@ class CompiledLoop:
             if stop is not None:
                 return stop
             if failed:
-                return self._failure(failure)
+                return self.failure(failure)
             k0 = self._k0 = k0 + filled
             if progress is not None:
                 progress(min(k0, n_steps))
@@ -552,7 +560,7 @@ class CompiledLoop:
         if stop is not None:
             return stop
         if failure.block >= 0:
-            return self._failure(failure)
+            return self.failure(failure)
         if interrupted and done <= n_steps:
             k = max(done - 1, 0)
             return Outcome("interrupted", f"interrupted at {at(k, self.h)}; the records before it are logged", k)

@@ -1,4 +1,5 @@
-/* The real-time pieces of the hardware link: the host's paced exchange and a deadline wait (rtlink.h). */
+/* The real-time pieces of the hardware link: the host's paced exchange, a deadline wait and the device
+ * emulator's servo loop (rtlink.h). */
 #define _GNU_SOURCE
 #include "rtlink.h"
 
@@ -6,6 +7,7 @@
 #include <math.h>
 #include <poll.h>
 #include <string.h>
+#include <sys/random.h>
 #include <sys/socket.h>
 #include <time.h>
 
@@ -236,3 +238,228 @@ int32_t vafts_wait(int32_t fd, int64_t deadline_ns, int64_t spin_ns) {
 }
 
 size_t vafts_link_size(void) { return sizeof(vafts_link); }
+
+/* --- the device emulator's servo loop ---------------------------------------------------------------- */
+
+static double now_s(void) { return (double)now_ns() * 1e-9; }
+
+typedef struct {
+    uint32_t session, sequence, flags;
+    uint64_t nonce;
+    double time, tau[3];
+} command;
+
+/* The checks of PacketReader.decode for a command, in the same order; fills *c when well formed. */
+static int32_t decode_command(const uint8_t *d, size_t n, command *c) {
+    if (n < 6) return VAFTS_REJECT_SIZE;
+    if (memcmp(d, VAFTS_COMMAND_MAGIC_BYTES, 4) != 0) return VAFTS_REJECT_MAGIC;
+    if (d[VAFTS_COMMAND_AT_VERSION] != VAFTS_VERSION) return VAFTS_REJECT_VERSION;
+    if (n != VAFTS_COMMAND_SIZE) return VAFTS_REJECT_SIZE;
+    if (rd32(d + VAFTS_COMMAND_AT_CRC32) != crc32(d, VAFTS_COMMAND_AT_CRC32)) return VAFTS_REJECT_CHECKSUM;
+    c->flags = d[VAFTS_COMMAND_AT_FLAGS];
+    if ((c->flags & ~VAFTS_COMMAND_KNOWN_FLAGS) || d[VAFTS_COMMAND_AT_RESERVED] || d[VAFTS_COMMAND_AT_RESERVED + 1])
+        return VAFTS_REJECT_FLAGS;
+    c->session = rd32(d + VAFTS_COMMAND_AT_SESSION);
+    if (c->session == 0) return VAFTS_REJECT_SESSION;
+    c->time = rdf64(d + VAFTS_COMMAND_AT_TIME);
+    int finite = isfinite(c->time);
+    for (int i = 0; i < 3; i++) {
+        c->tau[i] = rdf64(d + VAFTS_COMMAND_AT_TAU + 8 * i);
+        finite &= isfinite(c->tau[i]);
+    }
+    if (!finite) return VAFTS_REJECT_VALUE;
+    c->sequence = rd32(d + VAFTS_COMMAND_AT_SEQUENCE);
+    c->nonce = rd64(d + VAFTS_COMMAND_AT_NONCE);
+    return -1;
+}
+
+static uint32_t device_flags(const vafts_device *d) {
+    uint32_t flags = 0;
+    if (d->running && d->has_command && !(d->tripped || d->fault)) flags |= VAFTS_ENABLED;
+    if (d->tripped) flags |= VAFTS_WATCHDOG;
+    if (d->fault) flags |= VAFTS_FAULT;
+    if (d->saturated) flags |= VAFTS_SATURATED;
+    return flags;
+}
+
+/* DeviceEmulator._send_state: the current state to the session's host, at once. */
+static void send_state(vafts_device *d) {
+    uint8_t b[VAFTS_STATE_SIZE];
+    memcpy(b, VAFTS_STATE_MAGIC_BYTES, 4);
+    b[VAFTS_STATE_AT_VERSION] = VAFTS_VERSION;
+    b[VAFTS_STATE_AT_FLAGS] = (uint8_t)device_flags(d);
+    b[VAFTS_STATE_AT_RESERVED] = b[VAFTS_STATE_AT_RESERVED + 1] = 0;
+    wr32(b + VAFTS_STATE_AT_SESSION, (uint32_t)d->session);
+    wr32(b + VAFTS_STATE_AT_SEQUENCE, (uint32_t)++d->sequence);
+    wr64(b + VAFTS_STATE_AT_NONCE, d->nonce);
+    wr32(b + VAFTS_STATE_AT_ECHO, (uint32_t)d->echo);
+    wrf64(b + VAFTS_STATE_AT_TIME, (double)d->ticks * d->period);
+    for (int i = 0; i < 3; i++) {
+        wrf64(b + VAFTS_STATE_AT_Q + 8 * i, d->x[i]);
+        wrf64(b + VAFTS_STATE_AT_QD + 8 * i, d->x[3 + i]);
+        wrf64(b + VAFTS_STATE_AT_FORCE + 8 * i, 0.0);
+    }
+    wr32(b + VAFTS_STATE_AT_CRC32, crc32(b, VAFTS_STATE_AT_CRC32));
+    if (sendto((int)d->fd, b, sizeof b, 0, (const struct sockaddr *)d->host, (socklen_t)d->host_len) < 0)
+        d->send_errors++;
+}
+
+/* DeviceEmulator._handle: validate, follow the session handshake, start/stop the servo clock, answer. */
+static int32_t handle(vafts_device *d, const uint8_t *data, size_t n, const void *addr, socklen_t len, double now) {
+    command c;
+    int32_t why = decode_command(data, n, &c);
+    if (why >= 0) {
+        d->rejected[why]++;
+        return -1;
+    }
+    int hello = c.nonce == 0, other = (int64_t)c.session != d->session;
+    if (other && d->running && !d->tripped) { /* never hand a running device to another host */
+        d->foreign_session++;
+        return -1;
+    }
+    if ((hello && (c.flags & VAFTS_ENABLE)) || (!hello && (other || c.nonce != d->nonce))) {
+        d->rejected[VAFTS_REJECT_NONCE]++;
+        return -1;
+    }
+    int32_t event = -1;
+    if (other) { /* a new session: fresh nonce, sequence numbers from zero; Python resets the plant */
+        uint64_t nonce = 0;
+        while (getrandom(&nonce, sizeof nonce, 0) != sizeof nonce) {
+        }
+        d->session = c.session;
+        d->nonce = nonce ? nonce : 1;
+        d->last_sequence = d->echo = d->ticks = 0;
+        d->has_command = d->running = d->tripped = d->fault = d->saturated = 0;
+        d->applied[0] = d->applied[1] = d->applied[2] = 0.0;
+        d->sessions++;
+        event = VAFTS_DEVICE_SESSION;
+    }
+    if ((int64_t)c.sequence <= d->last_sequence) {
+        d->rejected[VAFTS_REJECT_STALE]++;
+        return event;
+    }
+    d->last_sequence = c.sequence;
+    d->accepted++;
+    memcpy(d->host, addr, (size_t)len);
+    d->host_len = len;
+    d->echo = c.sequence;
+    if (hello) { /* answered at once (after Python's plant reset for a new session); it changes nothing else */
+        if (event == VAFTS_DEVICE_SESSION)
+            d->answer = 1;
+        else
+            send_state(d);
+        return event;
+    }
+    d->last_command = now;
+    d->has_command = 1;
+    memcpy(d->tau, c.tau, sizeof d->tau);
+    if (c.flags & VAFTS_ENABLE) {
+        d->pending = 1;
+        if (!d->running) {
+            d->running = 1;
+            d->next_tick = now;
+        }
+    } else {
+        d->running = 0;
+        d->applied[0] = d->applied[1] = d->applied[2] = 0.0;
+        send_state(d);
+    }
+    return event;
+}
+
+static double tick_time(const vafts_device *d) { return d->next_tick + (d->pending ? -d->window : d->window); }
+
+/* The plant's new state is one the device can be in: finite, within margin of the end stops. */
+static int valid(const vafts_device *d, const double *x) {
+    for (int i = 0; i < 6; i++)
+        if (!isfinite(x[i])) return 0;
+    if (!d->end_stops) return 1;
+    for (int r = 0; r < 3; r++) {
+        double c = 0.0;
+        for (int j = 0; j < 3; j++) c += d->stop_map[3 * r + j] * x[j];
+        if (c < d->lower[r] - d->margin || c > d->upper[r] + d->margin) return 0;
+    }
+    return 1;
+}
+
+/* DeviceEmulator._tick: watchdog, saturated torque over one period, the new state to the host. */
+static int32_t tick(vafts_device *d, double now) {
+    int32_t event = -1;
+    if (now - tick_time(d) > d->period) { /* the emulator was not scheduled for over a period: pause, no burst */
+        d->late_ticks++;
+        d->next_tick = now + (d->pending ? d->window : -d->window);
+    }
+    if (!d->tripped && now - d->last_command > d->watchdog) {
+        d->tripped = 1;
+        d->watchdog_trips++;
+        event = VAFTS_DEVICE_WATCHDOG;
+    }
+    if (d->tripped && now - d->last_command > d->park_after) {
+        d->running = 0;
+        return VAFTS_DEVICE_PARKED;
+    }
+    d->saturated = 0;
+    for (int i = 0; i < 3; i++) {
+        double tau = d->tripped || d->fault || !d->has_command ? 0.0 : d->tau[i];
+        if (tau > d->limit[i] || tau < -d->limit[i]) d->saturated = 1;
+        d->applied[i] = tau > d->limit[i] ? d->limit[i] : tau < -d->limit[i] ? -d->limit[i] : tau;
+    }
+    d->saturated_ticks += (uint64_t)d->saturated;
+    if (!d->fault) {
+        for (int i = 0; i < 3; i++) d->bus[d->torque_slot[i]] = d->applied[i];
+        if (d->tick(d->core, (long)d->ticks, d->failure)) {
+            d->fault = 1;
+            event = VAFTS_DEVICE_FAULT;
+        } else if (!valid(d, d->bus)) {
+            memcpy(d->bad_x, d->bus, sizeof d->bad_x);
+            d->fault = 1;
+            event = VAFTS_DEVICE_FAULT;
+        } else {
+            memcpy(d->x, d->bus, sizeof d->x);
+        }
+    }
+    d->dirty = 1;
+    d->ticks++;
+    d->n_ticks++;
+    d->held_ticks += (uint64_t)!d->pending; /* no new command since the last tick */
+    d->next_tick = (d->pending ? now : d->next_tick) + d->period;
+    d->pending = 0;
+    send_state(d);
+    return event;
+}
+
+int32_t vafts_device_serve(vafts_device *d) {
+    uint8_t buf[DATAGRAM];
+    if (d->answer) { /* the hello that started the session, now that the plant is at its initial state */
+        d->answer = 0;
+        memcpy(d->x, d->bus, sizeof d->x);
+        send_state(d);
+    }
+    for (;;) {
+        if (__atomic_load_n(&d->stop, __ATOMIC_RELAXED)) return VAFTS_DEVICE_STOP;
+        double wake = d->running ? tick_time(d) : now_s() + d->idle_poll;
+        int32_t ready = vafts_wait((int32_t)d->fd, llround(wake * 1e9), d->spin_ns);
+        double now = now_s();
+        if (ready) {
+            for (;;) {
+                struct sockaddr_storage addr;
+                socklen_t len = sizeof addr;
+                ssize_t n = recvfrom((int)d->fd, buf, sizeof buf, MSG_DONTWAIT, (struct sockaddr *)&addr, &len);
+                if (n < 0) {
+                    if (errno == EINTR) continue;
+                    break; /* nothing more queued (or an ICMP error): as DeviceEmulator._receive */
+                }
+                int32_t event = handle(d, buf, (size_t)n, &addr, len, now);
+                if (event >= 0) return event;
+            }
+        }
+        if (d->running && now >= tick_time(d)) {
+            int32_t event = tick(d, now);
+            if (event >= 0) return event;
+        }
+    }
+}
+
+void vafts_device_stop(vafts_device *d) { __atomic_store_n(&d->stop, 1, __ATOMIC_RELAXED); }
+
+size_t vafts_device_size(void) { return sizeof(vafts_device); }

@@ -87,4 +87,56 @@ int32_t vafts_wait(int32_t fd, int64_t deadline_ns, int64_t spin_ns);
 /* sizeof(vafts_link), for the caller's check of its mirror of the struct. */
 size_t vafts_link_size(void);
 
+/* --- the device emulator's servo loop (vafts_cosim/hil/device.py, without injected faults) ---------- */
+
+/* Why vafts_device_serve returned: what Python does then (nothing else returns to it). */
+enum {
+    VAFTS_DEVICE_STOP = 0,     /* the stop flag was set (vafts_device_stop) */
+    VAFTS_DEVICE_SESSION = 1,  /* a hello started a session: Python resets the plant if dirty, then serves again
+                                * (which answers the hello first) */
+    VAFTS_DEVICE_WATCHDOG = 2, /* the watchdog tripped (Python logs it) */
+    VAFTS_DEVICE_PARKED = 3,   /* no host for park_after after the watchdog: the servo clock stopped */
+    VAFTS_DEVICE_FAULT = 4     /* the plant step failed (the plant core's failure) or left its valid region (bad_x) */
+};
+
+/* The plant stepped in the master's compiled core (vafts_core_tick / vafts_core_read of core.c). */
+typedef int32_t (*vafts_plant_call)(void *core, long k, void *failure);
+
+/* One emulated device. Python sets the first block and zeroes the rest; the loop keeps the rest. */
+typedef struct {
+    /* set by Python */
+    int64_t fd;                /* bound, non-blocking UDP socket */
+    double period, watchdog, window, park_after; /* s; window: device.window x period */
+    double idle_poll;          /* s: how often an idle loop looks at the stop flag */
+    int64_t spin_ns;
+    double limit[3];           /* torque saturation per joint [N.m] */
+    int64_t end_stops;         /* check the state against the stops: stop_map q in [lower - margin, upper + margin] */
+    double stop_map[9], lower[3], upper[3], margin;
+    void *core, *failure;      /* the plant's compiled core and its failure record */
+    vafts_plant_call tick, read;
+    double *bus;               /* the core's bus: the state is bus[0..5], the torques go to bus[torque_slot[i]] */
+    int64_t torque_slot[3];
+    /* kept by the loop (Python reads them for its stats, sets nonce/x/answer around a session) */
+    uint64_t nonce;
+    int64_t session, echo, last_sequence, sequence, ticks;
+    int64_t running, tripped, fault, saturated, pending, has_command, dirty, answer;
+    double tau[3], applied[3], x[6], bad_x[6];
+    double next_tick, last_command; /* CLOCK_MONOTONIC [s], as time.monotonic() */
+    uint64_t accepted, rejected[VAFTS_N_REJECT];
+    uint64_t sessions, n_ticks, held_ticks, late_ticks, saturated_ticks, watchdog_trips, foreign_session, send_errors;
+    uint8_t host[128];         /* struct sockaddr_storage of the session's host */
+    int64_t host_len;
+    int64_t stop;              /* set (atomically) by Python to end the loop */
+} vafts_device;
+
+/* Serve until something needs Python (VAFTS_DEVICE_*): receive, validate and answer commands, tick the plant
+ * at the servo period, send each state at once. The same behaviour as DeviceEmulator without faults. */
+int32_t vafts_device_serve(vafts_device *d);
+
+/* Ask a running vafts_device_serve to return (VAFTS_DEVICE_STOP) at its next wake-up. */
+void vafts_device_stop(vafts_device *d);
+
+/* sizeof(vafts_device), for the caller's check of its mirror. */
+size_t vafts_device_size(void);
+
 #endif

@@ -378,6 +378,19 @@ long vafts_core_run(Core *core, long k0, long count, long n_steps, double *rows,
     return count;
 }
 
+/* One tick of a core stepped from elsewhere (the device emulator's servo loop, vafts_cosim/hil/c/rtlink.c):
+ * instant k stepped, instant k + 1 read (the bus then holds its record). */
+int vafts_core_tick(Core *core, long k, Failure *f) {
+    f->block = -1;
+    return step_instant(core, k, f) || read_instant(core, k + 1, f);
+}
+
+/* Instant k read (the bus then holds its record). */
+int vafts_core_read(Core *core, long k, Failure *f) {
+    f->block = -1;
+    return read_instant(core, k, f);
+}
+
 /* --- the paced run ------------------------------------------------------------------------------- */
 
 /* The record rules of the stop policy (vafts_cosim/stop.py StopPolicy): every value finite, |row[cols[i]]| <= limits[i]. */
