@@ -11,7 +11,7 @@ from vafts_cosim.config.compose import load_config
 from vafts_cosim.config.packing import block_parameters
 from vafts_cosim.engine import simulate
 from vafts_cosim.errors import ConfigError
-from vafts_cosim.fixed_time.batch import INDEFINITE, NOT_FINITE, TORQUE, BatchRunner, Job, closed_loop, widths
+from vafts_cosim.fixed_time.batch import INDEFINITE, NOT_FINITE, TORQUE, BatchRunner, Job, closed_loop
 
 BAND, T_MAX = 0.0165, 0.01
 
@@ -101,7 +101,7 @@ def test_a_diverging_step_stops_where_the_engine_stops(cfg):
     assert res.status == "diverged" and out[0].steps == res.outcome.steps
 
 
-def test_follow_up_jobs_run_and_widths_cover_the_batch(cfg):
+def test_follow_up_jobs_run(cfg):
     done = []
 
     def again(o):
@@ -110,7 +110,6 @@ def test_follow_up_jobs_run_and_widths_cover_the_batch(cfg):
 
     BatchRunner(cfg, BAND, T_MAX, 4, 100).run([Job(i, np.array(x), 2e-5, 300) for i, x in enumerate(STATES)], again)
     assert sorted(done) == sorted([(i, 2e-5) for i in range(3)] + [(i, 1e-5) for i in range(3)])
-    assert widths(16) == (1, 4, 16) and widths(5) == (1, 4, 5) and widths(1) == (1,)
 
 
 def test_a_graph_of_fmus_is_a_config_error(cfg):

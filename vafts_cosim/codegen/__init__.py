@@ -4,9 +4,20 @@ from vafts_cosim.codegen.compile import (
     BufferedFunction,
     CompiledLibrary,
     build_dir,
+    c_double_p,
     compile_c,
     compile_functions,
     generate_c,
+    work_arrays,
 )
 
-__all__ = ["BufferedFunction", "CompiledLibrary", "build_dir", "compile_c", "compile_functions", "generate_c"]
+__all__ = [
+    "BufferedFunction",
+    "CompiledLibrary",
+    "build_dir",
+    "c_double_p",
+    "compile_c",
+    "compile_functions",
+    "generate_c",
+    "work_arrays",
+]

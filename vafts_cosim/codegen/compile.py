@@ -6,6 +6,7 @@ model never recompiles and any change to a model, option or flag does.
 
 from __future__ import annotations
 
+import ctypes
 import hashlib
 import os
 import shutil
@@ -19,7 +20,11 @@ import numpy as np
 
 from vafts_cosim.paths import data_root
 
-CFLAGS = ("-O2", "-fPIC", "-shared", "-std=c99")
+#: -fno-math-errno and -fno-semantic-interposition change no result (libm returns the same values; the
+#: generated helpers are called directly instead of through the PLT) and make the generated loops
+#: about 14 % faster (docs/performance.md)
+CFLAGS = ("-O2", "-fno-math-errno", "-fno-semantic-interposition", "-fPIC", "-shared", "-std=c99")
+c_double_p = ctypes.POINTER(ctypes.c_double)
 
 
 def build_dir() -> Path:
@@ -93,6 +98,16 @@ def compile_functions(functions: list[ca.Function], name: str, cache: Path | Non
     sources = generate_c(functions, name)
     lib, digest = compile_c(sources, name, cache=cache)
     return CompiledLibrary(path=lib, source_dir=lib.parent, digest=digest, names=tuple(f.name() for f in functions))
+
+
+def work_arrays(f: ca.Function) -> tuple[ctypes.Array, ...]:
+    """The ``arg``, ``res``, ``iw`` and ``w`` work arrays a C loop passes to the generated code of ``f``."""
+    return (
+        (c_double_p * max(f.sz_arg(), 4))(),
+        (c_double_p * max(f.sz_res(), 3))(),
+        (ctypes.c_longlong * max(f.sz_iw(), 1))(),
+        (ctypes.c_double * max(f.sz_w(), 1))(),
+    )
 
 
 class BufferedFunction:

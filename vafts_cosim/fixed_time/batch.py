@@ -1,30 +1,33 @@
 """Many initial states of the closed loop in one compiled call, with per-sample running metrics.
 
-One compiled function advances up to ``width`` samples by ``chunk`` instants (CasADi ``map`` over
-the samples of one period of the native engine's fused loop, ``vafts_cosim.native.fused.compose``,
-``fold`` over the instants) and keeps, per sample, only what the classification needs: the last
-record with max_j |e_j| outside the band, max |e| for t >= T_max, peak |tau|, the smallest leading
-minors of M(q) and the first violation of the engine's stop policy (a record not finite or above
-``sim.torque_abort``, a step leaving M(q) > ``sim.minor_tol``). A sample with a violation, or past
-its horizon, is frozen (its state and metrics no longer change); no per-step record is kept.
+One generated function advances one sample by one instant (one period of the native engine's fused
+loop, ``vafts_cosim.native.fused.compose``, with the sample's metrics), and a C loop
+(c/batch_run.c) runs it over many samples by ``chunk`` instants per call. Per sample, only what the
+classification needs is kept: the last record with max_j |e_j| outside the band, max |e| for
+t >= T_max, peak |tau|, the smallest leading minors of M(q) and the first violation of the engine's
+stop policy (a record not finite or above ``sim.torque_abort``, a step leaving M(q) >
+``sim.minor_tol``). A sample with a violation, or past its horizon, is frozen (its state and metrics
+no longer change); no per-step record is kept.
 
 :class:`BatchRunner` keeps a queue of jobs (one sample at one step size) and refills the slots of
-finished samples between calls, running each call at the smallest compiled width that holds the
-active samples (:func:`widths`), so a long tail of a few samples does not pay for idle slots.
+finished samples between calls; a sample that freezes stops within the call, so a finished sample,
+or a long tail of a few samples, costs nothing beyond its own instants.
 """
 
 from __future__ import annotations
 
+import ctypes
 import functools
 from collections import deque
 from collections.abc import Callable, Iterable
 from dataclasses import dataclass
+from pathlib import Path
 
 import casadi as ca
 import numpy as np
 from omegaconf import DictConfig, OmegaConf, open_dict
 
-from vafts_cosim.codegen import BufferedFunction, compile_functions
+from vafts_cosim.codegen import c_double_p, compile_c, generate_c, work_arrays
 from vafts_cosim.engine import stop_policy
 from vafts_cosim.errors import ConfigError
 from vafts_cosim.layout import Field, Layout
@@ -185,9 +188,10 @@ def config_key(cfg: DictConfig) -> str:
     return OmegaConf.to_yaml(loop_config(cfg), resolve=True)
 
 
-#: composed loops and compiled batches of this process, by config key (and step; width, chunk)
+#: composed loops and compiled batches of this process, by config key (and step; band, horizon start)
 _LOOPS: dict[tuple[str, float | None], Loop] = {}
-_BATCHES: dict[tuple[str, float, float, int, int], ca.Function] = {}
+_BATCHES: dict[tuple[str, float, float], CompiledBatch] = {}
+C_DIR = Path(__file__).resolve().parent / "c"
 
 
 def loop_of(cfg: DictConfig, step: float | None = None) -> Loop:
@@ -198,28 +202,46 @@ def loop_of(cfg: DictConfig, step: float | None = None) -> Loop:
     return _LOOPS[key]
 
 
-def compiled_batch(cfg: DictConfig, band: float, t_max: float, width: int, chunk: int) -> ca.Function:
-    """``chunk`` instants of ``width`` samples in one compiled call: states (width columns) -> states."""
-    key = (config_key(cfg), band, t_max, width, chunk)
+class CompiledBatch:
+    """:func:`sample_step` compiled with ``batch_run`` (c/batch_run.c): any number of samples by up to ``steps``
+    instants per call, in place, each sample stopping where it freezes (the library is cached on disk)."""
+
+    def __init__(self, step: ca.Function, layout: Layout) -> None:
+        sources = generate_c([step], "fixed_time_batch")
+        sources["batch_run.c"] = (C_DIR / "batch_run.c").read_text()
+        path, _ = compile_c(sources, "fixed_time_batch")
+        self._run = ctypes.CDLL(str(path)).batch_run
+        self._run.restype = ctypes.c_long
+        self._tmp = np.zeros(layout.size)
+        self._work = work_arrays(step)
+        self._cols = tuple(ctypes.c_long(layout.slice(n).start) for n in ("k", "k_end", "stop"))
+        self.size = layout.size
+
+    def __call__(self, rows: np.ndarray, steps: int) -> int:
+        """Advance the sample states ``rows`` (C-contiguous, one per row) by up to ``steps`` instants; the instants
+        computed."""
+        assert rows.flags.c_contiguous and rows.shape[1] == self.size
+        n = self._run(
+            rows.ctypes.data_as(c_double_p),
+            ctypes.c_long(rows.shape[0]),
+            ctypes.c_long(self.size),
+            ctypes.c_long(steps),
+            *self._cols,
+            self._tmp.ctypes.data_as(c_double_p),
+            *self._work,
+        )
+        if n < 0:
+            raise RuntimeError("the generated sample_step reported a failure")
+        return int(n)
+
+
+def compiled_batch(cfg: DictConfig, band: float, t_max: float) -> CompiledBatch:
+    """The :class:`CompiledBatch` of ``cfg``'s closed loop with the metrics' ``band`` and ``t_max``."""
+    key = (config_key(cfg), band, t_max)
     if key not in _BATCHES:
-        step = sample_step(loop_of(cfg), band, t_max)
-        fn = (step.map(width) if width > 1 else step).fold(chunk)
-        lib = compile_functions([fn], f"fixed_time_w{width}_n{chunk}")  # cached on disk by its source's hash
-        _BATCHES[key] = lib.load(fn.name())
+        loop = loop_of(cfg)
+        _BATCHES[key] = CompiledBatch(sample_step(loop, band, t_max), sample_layout(loop))
     return _BATCHES[key]
-
-
-def widths(batch: int) -> tuple[int, ...]:
-    """The compiled widths for a batch of ``batch`` slots: powers of four below it, and itself.
-
-    A call runs at the smallest width that holds its active samples, so idle slots cost at most
-    a factor four; each width is one compiled library (a few seconds to compile, cached on disk).
-    """
-    out, w = [], 1
-    while w < batch:
-        out.append(w)
-        w *= 4
-    return (*out, batch)
 
 
 @dataclass(frozen=True)
@@ -259,7 +281,8 @@ class Outcome:
 
 
 class BatchRunner:
-    """Runs jobs ``batch`` at a time through the compiled batch; follow-up jobs (reruns) go first in the queue.
+    """Runs jobs ``batch`` at a time through the compiled batch, ``chunk`` instants per call; follow-up jobs
+    (reruns) go first in the queue.
 
     ``cfg`` is the experiment's config (its closed loop: :func:`closed_loop`); ``band`` and ``t_max`` are
     constants of the compiled metrics.
@@ -269,7 +292,7 @@ class BatchRunner:
         self.cfg, self.batch, self.chunk = cfg, batch, chunk
         self.loop = loop_of(cfg)
         self.layout = sample_layout(self.loop)
-        self._fns = {w: BufferedFunction(compiled_batch(cfg, band, t_max, w, chunk)) for w in widths(batch)}
+        self._batch = compiled_batch(cfg, band, t_max)
         self._x0: dict[float, np.ndarray] = {}
         self.sample_steps = 0  # steps of active samples computed so far
 
@@ -308,15 +331,8 @@ class BatchRunner:
             if new:
                 active += new
                 rows = np.vstack([rows, *(self.initial_row(j) for j in new)])
-            width = next(w for w in self._fns if w >= len(active))
-            fn = self._fns[width]
-            buf = fn.args[0].reshape(width, layout.size)
-            buf[: len(active)] = rows
-            buf[len(active) :] = 0.0
-            buf[len(active) :, k_col] = 1.0  # k > k_end = 0: idle slots do nothing
             before = np.minimum(rows[:, k_col], rows[:, end_col]).sum()
-            fn()
-            rows = fn.res[0].reshape(width, layout.size)[: len(active)].copy()
+            self._batch(rows, self.chunk)
             self.sample_steps += int(np.minimum(rows[:, k_col], rows[:, end_col]).sum() - before)
             done = (rows[:, stop_col] > 0) | (rows[:, k_col] > rows[:, end_col])
             for i in np.flatnonzero(done)[::-1]:
@@ -324,7 +340,7 @@ class BatchRunner:
                 queue.extendleft(reversed(follow))
             keep = ~done
             active = [j for j, k in zip(active, keep, strict=True) if k]
-            rows = rows[keep]
+            rows = np.ascontiguousarray(rows[keep])
 
     def outcome(self, job: Job, row: np.ndarray) -> Outcome:
         """The :class:`Outcome` of ``job`` from its final sample state."""

@@ -49,7 +49,6 @@ from vafts_cosim.fixed_time.batch import (
     compiled_batch,
     loop_config,
     loop_of,
-    widths,
 )
 from vafts_cosim.fixed_time.sampler import initial_states
 from vafts_cosim.models.omni import leading_minors, mass_matrix
@@ -255,8 +254,7 @@ def run_parallel(
     A KeyboardInterrupt cancels the tasks not started and is raised again with the rows finished
     so far attached (``exc.rows``).
     """
-    for w in widths(plan.batch):  # compile once here, not in every worker at the same time
-        compiled_batch(plan.cfg, plan.band, plan.t_max, w, plan.chunk)
+    compiled_batch(plan.cfg, plan.band, plan.t_max)  # compile once here, not in every worker at the same time
     n_tasks = min(len(indices), workers * TASKS_PER_WORKER) if workers > 1 else 1
     parts = [p for p in np.array_split(np.arange(len(indices)), max(n_tasks, 1)) if len(p)]
     rows: list[dict[str, Any]] = []

@@ -24,7 +24,7 @@ import casadi as ca
 import numpy as np
 
 from vafts_cosim.blocks.spec import BlockSpec, substep_count
-from vafts_cosim.codegen import BufferedFunction, compile_c, generate_c
+from vafts_cosim.codegen import BufferedFunction, c_double_p, compile_c, generate_c, work_arrays
 from vafts_cosim.errors import ConfigError
 from vafts_cosim.master.engine import RecordSink, deliver
 from vafts_cosim.master.graph import GraphSpec
@@ -209,7 +209,6 @@ def compose(graph: GraphSpec, schedule: Schedule, h: float) -> Composition:
 
 
 C_DIR = Path(__file__).resolve().parent / "c"
-c_double_p = ctypes.POINTER(ctypes.c_double)
 
 
 class _Chunk:
@@ -228,12 +227,7 @@ class _Chunk:
         self.states = np.zeros((periods, n_x))
         self.rows = np.zeros((periods * length, n_out))
         self.q = np.zeros((periods * length, n_q))
-        self.work = (
-            (c_double_p * max(f.sz_arg(), 4))(),
-            (c_double_p * max(f.sz_res(), 3))(),
-            (ctypes.c_longlong * max(f.sz_iw(), 1))(),
-            (ctypes.c_double * max(f.sz_w(), 1))(),
-        )
+        self.work = work_arrays(f)
         self.run_c = self.dll.fused_run
         self.run_c.restype = ctypes.c_long
         self.dims = (periods, length, n_x, n_out, n_q)
