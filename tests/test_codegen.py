@@ -6,6 +6,7 @@ import numpy as np
 import pytest
 
 from vafts_cosim.blocks import BLOCK_FACTORIES, block
+from vafts_cosim.codegen import compile as compile_module
 from vafts_cosim.codegen import compile_functions
 from vafts_cosim.config.compose import load_config
 from vafts_cosim.config.packing import PARAMETER_SOURCES, controller_vector, plant_vector, wall_vector
@@ -89,3 +90,19 @@ def test_compile_error_names_the_file(tmp_path, monkeypatch):
     monkeypatch.setenv("CC", "false")
     with pytest.raises(RuntimeError, match=r"codegen_bad\.c"):
         compile_functions([wall_function()], "codegen_bad", cache=tmp_path)
+
+
+def test_the_speed_flags_change_no_result(library, monkeypatch, tmp_path):
+    # CFLAGS beyond the plain -O2 (no errno from libm, no interposition) must leave every result bit for bit
+    f = fused_period()
+    monkeypatch.setattr(compile_module, "CFLAGS", ("-O2", "-fPIC", "-shared", "-std=c99"))
+    plain = compile_functions([f], "codegen_plain", cache=tmp_path).load(f.name())
+    fast = library.load(f.name())
+    cfg = load_config(["graph=paper_native", *CONTACT])
+    comp = compose(graph_spec(cfg), lower(graph_spec(cfg), "gauss_seidel"), float(cfg.sim.step))
+    x, h = comp.x0, float(cfg.sim.step)
+    for k in range(2000):  # along the closed loop's own trajectory
+        want, got = plain(x, k * h, h, comp.p), fast(x, k * h, h, comp.p)
+        for a, b in zip(want, got, strict=True):
+            assert np.asarray(a).tobytes() == np.asarray(b).tobytes(), k
+        x = np.asarray(got[0]).ravel()

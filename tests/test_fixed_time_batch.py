@@ -11,7 +11,16 @@ from vafts_cosim.config.compose import load_config
 from vafts_cosim.config.packing import block_parameters
 from vafts_cosim.engine import simulate
 from vafts_cosim.errors import ConfigError
-from vafts_cosim.fixed_time.batch import INDEFINITE, NOT_FINITE, TORQUE, BatchRunner, Job, closed_loop
+from vafts_cosim.fixed_time.batch import (
+    INDEFINITE,
+    NOT_FINITE,
+    TORQUE,
+    BatchRunner,
+    Job,
+    closed_loop,
+    compiled_batch,
+    sample_step,
+)
 
 BAND, T_MAX = 0.0165, 0.01
 
@@ -116,3 +125,22 @@ def test_a_graph_of_fmus_is_a_config_error(cfg):
     c = load_config(["experiment=fixed_time", "graph=paper"])
     with pytest.raises(ConfigError, match=r"fused loop of native blocks only; not native: plant \(fmu\)"):
         closed_loop(c)
+
+
+def test_the_c_loop_equals_the_symbolic_step_and_leaves_frozen_samples(cfg):
+    # the generated C of sample_step, chained by batch_run.c, against the CasADi function evaluated symbolically
+    runner = BatchRunner(cfg, BAND, T_MAX, 4, 10)
+    layout, loop = runner.layout, runner.loop
+    step = sample_step(loop, BAND, T_MAX)
+    live = runner.initial_row(Job(0, np.array(STATES[1]), 2e-5, 1000))
+    stopped = runner.initial_row(Job(1, np.array(STATES[0]), 2e-5, 1000))
+    stopped[layout.slice("stop")] = INDEFINITE
+    ended = runner.initial_row(Job(2, np.array(STATES[2]), 2e-5, 0))
+    ended[layout.slice("k")] = 1  # past its horizon k_end = 0
+    rows = np.ascontiguousarray(np.vstack([live, stopped, ended]))
+    assert compiled_batch(cfg, BAND, T_MAX)(rows, 25) == 25  # only the live sample computes
+    expected = live
+    for _ in range(25):
+        expected = np.asarray(step(expected)).ravel()
+    np.testing.assert_array_equal(rows[0], expected)
+    np.testing.assert_array_equal(rows[1:], np.vstack([stopped, ended]))

@@ -25,9 +25,10 @@ experiment:
   after_t_max: 1.0
   # a sample that does not settle at sim.step is rerun at sim.step / 2, / 4, ... / 2^halvings (docs/model.md D29)
   halvings: 3
-  # samples per compiled call, and communication steps per call
+  # samples per compiled call, and communication steps per call (an empty slot, or a sample that has
+  # finished, costs nothing: vafts_cosim/fixed_time/c/batch_run.c)
   batch: 16
-  chunk: 500
+  chunk: 5000
   # worker processes (null: every core)
   workers: null
   # split the sample into `shards` parts and run part `shard` (0-based): one launcher job per shard

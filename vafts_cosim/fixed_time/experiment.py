@@ -57,8 +57,9 @@ from vafts_cosim.paper import PAPER_BAND
 from vafts_cosim.rundir import holding
 
 STATE_COLUMNS = ("q1", "q2", "q3", "qd1", "qd2", "qd3")
-#: tasks per worker process: enough to balance the load, few enough to keep each task's batch full
-TASKS_PER_WORKER = 4
+#: tasks per worker process: small tasks, so that the last one leaves the other cores idle briefly (an empty
+#: slot of a task's batch costs nothing, vafts_cosim/fixed_time/c/batch_run.c)
+TASKS_PER_WORKER = 16
 
 
 @dataclass(frozen=True)
