@@ -18,7 +18,7 @@ from master_support import CONTACT
 from vafts_cosim.config.compose import load_config
 from vafts_cosim.engine import simulate
 from vafts_cosim.fmu.archive import safe_extract, write_zip
-from vafts_cosim.fmu.build import HASH_FILE, VERSIONS, build_fmu, input_digest, recorded_digest
+from vafts_cosim.fmu.build import FMU_CFLAGS, HASH_FILE, VERSIONS, build_fmu, input_digest, recorded_digest
 from vafts_cosim.fmu.spec import fmu_specs
 
 IDS = {"plant": "VaftsOmniPlant", "controller": "VaftsController", "wall": "VaftsWall"}
@@ -103,7 +103,7 @@ def test_safe_extract_refuses_escaping_members(tmp_path: Path) -> None:
 def test_hash_file_names_compiler_and_flags(fmus: dict[str, Path]) -> None:
     with zipfile.ZipFile(fmus["plant"]) as zf:
         text = zf.read(HASH_FILE).decode()
-    assert "-O2 -fPIC -shared -std=c99" in text and "compiler:" in text
+    assert f"flags: {' '.join(FMU_CFLAGS)}\n" in text and "-O2" in FMU_CFLAGS and "compiler:" in text
 
 
 def test_console_script_builds_both_fmi_versions_once(

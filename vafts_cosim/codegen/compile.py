@@ -20,9 +20,9 @@ import numpy as np
 
 from vafts_cosim.paths import data_root
 
-#: -fno-math-errno and -fno-semantic-interposition change no result (libm returns the same values; the
-#: generated helpers are called directly instead of through the PLT) and make the generated loops
-#: about 14 % faster (docs/performance.md)
+#: -fno-math-errno and -fno-semantic-interposition change no result (libm returns the same values, no errno
+#: is set; the generated helpers are called directly instead of through the PLT) and make the generated
+#: loops faster (docs/performance.md, "Fixed-time experiment")
 CFLAGS = ("-O2", "-fno-math-errno", "-fno-semantic-interposition", "-fPIC", "-shared", "-std=c99")
 c_double_p = ctypes.POINTER(ctypes.c_double)
 
