@@ -197,6 +197,15 @@ def test_copies_of_one_run_count_once(tmp_path):
     assert f"config sha256 {runs[0].config_sha256[:16]} as " in skipped[0].detail
 
 
+def test_native_runs_of_different_graphs_are_not_copies(tmp_path):
+    # engine=native runs cfg.graph: the joint sensing of graph=robot makes it another computation
+    for name, graph in (("a", "paper_native"), ("b", "robot")):
+        write_run(tmp_path / name, ["scenario=paper_q055", "engine=native", f"graph={graph}"], tracking_columns(1e-3))
+    runs, skipped = load_runs(tmp_path)
+    assert sorted(r.directory.name for r in runs) == ["a", "b"] and not skipped
+    assert runs[0].config_sha256 != runs[1].config_sha256
+
+
 def test_claims_after_t_max_are_not_evaluated_on_runs_that_end_before_it(tmp_path):
     write_run(tmp_path / "a", ["scenario=paper_q055", "controller=aftsmc"], tracking_columns(1e-3, duration=3.0))
     write_run(tmp_path / "s", ["scenario=paper_q055", "controller=smc"], tracking_columns(3e-3, duration=3.0))

@@ -37,9 +37,9 @@ MCAP_MAGIC = b"\x89MCAP0\r\n"
 #: config subtrees a law never reads, left out of the config hash so that changing them reruns nothing.
 #: An SMC run keeps the AFTSMC gains: its analysis evaluates the error after T_max, which they define.
 IGNORED_BY_LAW = {"aftsmc": ("controller.smc",)}
-#: subtrees an engine never reads: the native engine has no graph, hardware link or device (whose FMU
-#: path would also tie the hash to the checkout's location)
-IGNORED_BY_ENGINE = {"native": ("graph", "link", "device")}
+#: subtrees an engine never reads: the native engine runs cfg.graph (native blocks, no file paths) but no
+#: hardware link or device (whose FMU path would also tie the hash to the checkout's location)
+IGNORED_BY_ENGINE = {"native": ("link", "device")}
 #: channels and vector fields every run must log (one element per joint)
 TRACKING_FIELDS = {
     "/joint_states": ("position", "effort"),
