@@ -13,6 +13,7 @@ from omegaconf import OmegaConf
 from vafts_cosim.analysis.collision import (
     COLLISION_METRICS,
     Check,
+    collision_cases,
     collision_claims,
     collision_study,
     converged_from,
@@ -204,3 +205,12 @@ def test_the_convergence_table_shows_each_metric_per_step_and_its_last_changes(s
     assert duration["since"] == "1e-05 s" and duration["changes"] == "-0.0022, -0.0001 (x0.05)"
     steps = round(float(load_config(["scenario=collision"]).sim.duration) / 5e-6)
     assert rows[("steps per run", "VAC")]["h3"] == f"{steps:,}"
+
+
+def test_native_runs_of_two_graphs_are_two_cases():
+    # a graph's connections (a list of mappings) are settings too: graph=robot adds the joint sensing
+    runs = [
+        _run(["engine=native", f"graph={g}", "outer_loop=vac"], _vac(0.03, 0.025)) for g in ("paper_native", "robot")
+    ]
+    cases = collision_cases(runs)
+    assert len(cases) == 2 and cases[0].settings["graph.connections.2.src"] == "plant.q"

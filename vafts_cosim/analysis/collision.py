@@ -68,7 +68,10 @@ REFERENCE_SAMPLES = 200_000
 
 
 def _flat(node: Any, prefix: str = "") -> dict[str, Any]:
-    """A nested config as ``{dotted key: value}`` (lists as tuples)."""
+    """A nested config as ``{dotted key: value}`` (lists of values as tuples, other lists by index: a graph's
+    connections)."""
+    if isinstance(node, list) and any(isinstance(v, dict | list) for v in node):
+        node = {str(i): v for i, v in enumerate(node)}
     if isinstance(node, dict):
         out: dict[str, Any] = {}
         for k, v in node.items():
