@@ -11,7 +11,16 @@ from vafts_cosim.config.compose import load_config
 from vafts_cosim.config.packing import block_parameters
 from vafts_cosim.engine import simulate
 from vafts_cosim.errors import ConfigError
-from vafts_cosim.fixed_time.batch import INDEFINITE, NOT_FINITE, TORQUE, BatchRunner, Job, closed_loop, widths
+from vafts_cosim.fixed_time.batch import (
+    INDEFINITE,
+    NOT_FINITE,
+    TORQUE,
+    BatchRunner,
+    Job,
+    closed_loop,
+    compiled_batch,
+    sample_step,
+)
 
 BAND, T_MAX = 0.0165, 0.01
 
@@ -101,7 +110,7 @@ def test_a_diverging_step_stops_where_the_engine_stops(cfg):
     assert res.status == "diverged" and out[0].steps == res.outcome.steps
 
 
-def test_follow_up_jobs_run_and_widths_cover_the_batch(cfg):
+def test_follow_up_jobs_run(cfg):
     done = []
 
     def again(o):
@@ -110,10 +119,28 @@ def test_follow_up_jobs_run_and_widths_cover_the_batch(cfg):
 
     BatchRunner(cfg, BAND, T_MAX, 4, 100).run([Job(i, np.array(x), 2e-5, 300) for i, x in enumerate(STATES)], again)
     assert sorted(done) == sorted([(i, 2e-5) for i in range(3)] + [(i, 1e-5) for i in range(3)])
-    assert widths(16) == (1, 4, 16) and widths(5) == (1, 4, 5) and widths(1) == (1,)
 
 
 def test_a_graph_of_fmus_is_a_config_error(cfg):
     c = load_config(["experiment=fixed_time", "graph=paper"])
     with pytest.raises(ConfigError, match=r"fused loop of native blocks only; not native: plant \(fmu\)"):
         closed_loop(c)
+
+
+def test_the_c_loop_equals_the_symbolic_step_and_leaves_frozen_samples(cfg):
+    # the generated C of sample_step, chained by batch_run.c, against the CasADi function evaluated symbolically
+    runner = BatchRunner(cfg, BAND, T_MAX, 4, 10)
+    layout, loop = runner.layout, runner.loop
+    step = sample_step(loop, BAND, T_MAX)
+    live = runner.initial_row(Job(0, np.array(STATES[1]), 2e-5, 1000))
+    stopped = runner.initial_row(Job(1, np.array(STATES[0]), 2e-5, 1000))
+    stopped[layout.slice("stop")] = INDEFINITE
+    ended = runner.initial_row(Job(2, np.array(STATES[2]), 2e-5, 0))
+    ended[layout.slice("k")] = 1  # past its horizon k_end = 0
+    rows = np.ascontiguousarray(np.vstack([live, stopped, ended]))
+    assert compiled_batch(cfg, BAND, T_MAX)(rows, 25) == 25  # only the live sample computes
+    expected = live
+    for _ in range(25):
+        expected = np.asarray(step(expected)).ravel()
+    np.testing.assert_array_equal(rows[0], expected)
+    np.testing.assert_array_equal(rows[1:], np.vstack([stopped, ended]))

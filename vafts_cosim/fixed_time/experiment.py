@@ -49,7 +49,6 @@ from vafts_cosim.fixed_time.batch import (
     compiled_batch,
     loop_config,
     loop_of,
-    widths,
 )
 from vafts_cosim.fixed_time.sampler import initial_states
 from vafts_cosim.models.omni import leading_minors, mass_matrix
@@ -58,8 +57,9 @@ from vafts_cosim.paper import PAPER_BAND
 from vafts_cosim.rundir import holding
 
 STATE_COLUMNS = ("q1", "q2", "q3", "qd1", "qd2", "qd3")
-#: tasks per worker process: enough to balance the load, few enough to keep each task's batch full
-TASKS_PER_WORKER = 4
+#: tasks per worker process: small tasks, so that the last one leaves the other cores idle briefly (an empty
+#: slot of a task's batch costs nothing, vafts_cosim/fixed_time/c/batch_run.c)
+TASKS_PER_WORKER = 16
 
 
 @dataclass(frozen=True)
@@ -255,8 +255,7 @@ def run_parallel(
     A KeyboardInterrupt cancels the tasks not started and is raised again with the rows finished
     so far attached (``exc.rows``).
     """
-    for w in widths(plan.batch):  # compile once here, not in every worker at the same time
-        compiled_batch(plan.cfg, plan.band, plan.t_max, w, plan.chunk)
+    compiled_batch(plan.cfg, plan.band, plan.t_max)  # compile once here, not in every worker at the same time
     n_tasks = min(len(indices), workers * TASKS_PER_WORKER) if workers > 1 else 1
     parts = [p for p in np.array_split(np.arange(len(indices)), max(n_tasks, 1)) if len(p)]
     rows: list[dict[str, Any]] = []
