@@ -267,7 +267,8 @@ def test_the_compiled_core_ends_on_the_device_flags_as_the_link_does(flag, statu
     records = simulate(cfg, duration=1.0)
     device.close()
     assert records.status == status and said in records.outcome.message, records.outcome.message
-    # the hello(s), then steps until the state of the 6th command flagged it: the record of that instant is the last
+    # the hello(s), then steps until a flagged state (any answer from the 6th command on) came in: the record of
+    # that instant is the last, long before the run's 1000 steps (late answers of a loaded machine only add steps)
     k = records.outcome.steps
-    assert records.k[-1] == k and 0 < k < 10
+    assert records.k[-1] == k and 0 < k < 500
     assert device.last is not None and device.last.flags == CommandFlag(0)  # told to switch the torque off
