@@ -15,6 +15,7 @@ from vafts_cosim.config.compose import load_config
 from vafts_cosim.engine import make_engine, simulate
 from vafts_cosim.master.core import CompiledLoop
 from vafts_cosim.master.engine import PythonLoop
+from vafts_cosim.master.native import constant_outputs
 
 
 def both(cfg_of, duration: float = 0.01):
@@ -66,3 +67,18 @@ def test_a_failing_step_is_reported_alike(tmp_path, fmus, gain_fmu):
         and "(step 50): filter: fmi2DoStep at t = 0.001 s returned Error" in core.outcome.message
     )
     assert np.array_equal(core.rows, loop.rows) and core.k[-1] == 50
+
+
+@pytest.mark.parametrize("contact", [[], CONTACT], ids=["wall off", "wall on"])
+def test_a_block_constant_in_the_run_is_evaluated_once_with_the_same_records(contact):
+    # a disabled wall (stiffness and damping 0) folds to constant outputs: the core evaluates it once
+    cfg = load_config(["engine=master", "graph=paper_native", *contact])
+    wall = next(c for c in make_engine(cfg).executor.components if c.name == "wall")
+    constant = constant_outputs(wall.spec, wall.fixed, wall.params)
+    assert (constant is not None) == (not contact)
+    plant = next(c for c in make_engine(cfg).executor.components if c.name == "plant")
+    assert constant_outputs(plant.spec, plant.fixed, plant.params) is None
+    core, loop = both(
+        lambda compiled: load_config(["engine=master", "graph=paper_native", *contact, f"engine.compiled={compiled}"])
+    )
+    assert core.status == loop.status == "ok" and np.array_equal(core.rows, loop.rows)

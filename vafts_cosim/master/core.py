@@ -35,7 +35,7 @@ from vafts_cosim.master.component import Component
 from vafts_cosim.master.engine import RecordSink, deliver
 from vafts_cosim.master.fmu import FMI3, FmuComponent, step_status
 from vafts_cosim.master.hardware import CompiledLink, HardwareLink
-from vafts_cosim.master.native import NativeBlock, advance, block_library, output_update
+from vafts_cosim.master.native import NativeBlock, advance, block_library, constant_outputs, output_update
 from vafts_cosim.master.schedule import Schedule
 from vafts_cosim.stop import Outcome, StopPolicy, at, failure_outcome, invariant_failure
 
@@ -387,8 +387,15 @@ class CompiledLoop:
             else self._native(b, c, keep)  # type: ignore[arg-type]
             for b, c in enumerate(self.components)
         ]
-        evals = [self._eval(op, keep) for op in s.evaluate]
-        bus_p, history_p = keep.doubles(s.bus_start), keep.doubles(s.history)
+        # a block whose outputs are constants in this run is evaluated here, once: its outputs stay on the bus
+        bus, constant = s.bus_start.copy(), set()
+        for b, c in enumerate(self.components):
+            y = constant_outputs(c.spec, c.fixed, c.params) if isinstance(c, NativeBlock) else None
+            if y is not None:
+                bus[s.output_offsets[b] : s.output_offsets[b + 1]] = y
+                constant.add(b)
+        evals = [self._eval(op, keep) for op in s.evaluate if op.block not in constant]
+        bus_p, history_p = keep.doubles(bus), keep.doubles(s.history)
         core = Core(
             n_blocks=len(blocks),
             blocks=ctypes.cast(keep.obj((Block * len(blocks))(*blocks)), POINTER(Block)),

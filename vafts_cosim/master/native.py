@@ -89,6 +89,17 @@ def block_functions(spec: BlockSpec, fixed: tuple[tuple[int, float], ...] = ()) 
     return [with_fixed(f, spec, fixed) for f in functions] if fixed else functions
 
 
+def constant_outputs(spec: BlockSpec, fixed: tuple[tuple[int, float], ...], params: np.ndarray) -> np.ndarray | None:
+    """The outputs of a stateless block without invariants whose output, with the run's ``fixed`` entries, depends
+    on neither time nor inputs (the wall with the contact disabled), else None: an executor evaluates it once."""
+    if not spec.stateless or spec.invariants:
+        return None
+    f = with_fixed(spec.output, spec, fixed) if fixed else spec.output  # (t, x, u, p) -> y
+    if any(f.sparsity_jac(i, 0).nnz() for i in (0, 2)):
+        return None
+    return np.asarray(f(0.0, np.zeros(0), np.zeros(spec.inputs.size), params), float).ravel()
+
+
 @functools.cache
 def block_library(name: str, fixed: tuple[tuple[int, float], ...] = ()) -> CompiledLibrary:
     """The compiled functions of native block ``name`` with the ``fixed`` parameter entries, in one shared
