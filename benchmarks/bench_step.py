@@ -47,6 +47,7 @@ from vafts_cosim.engine import make_engine
 from vafts_cosim.fmu.build import build_fmus
 from vafts_cosim.fmu.systems import write_container
 from vafts_cosim.master.graph import graph_spec
+from vafts_cosim.master.native import advance, output_update, with_fixed
 from vafts_cosim.master.schedule import lower
 from vafts_cosim.native.fused import compose
 
@@ -158,17 +159,39 @@ def children_cpu() -> float:
 LIBM = ("SIN", "COS", "TAN", "POW", "TANH", "EXP", "LOG", "SQRT", "ATAN2", "ASIN", "ACOS", "ATAN")
 
 
-def fused_operations() -> dict[str, int]:
-    """The composed period function of engine=native: how many CasADi operations of each kind it evaluates."""
-    cfg = load_config([*BASE, "engine=native"])
-    graph = graph_spec(cfg)
-    f = compose(graph, lower(graph, "gauss_seidel"), STEP).period
+def operations(f: ca.Function) -> dict[str, int]:
+    """How many CasADi operations of each kind ``f`` evaluates."""
     names = {getattr(ca, n): n.removeprefix("OP_") for n in dir(ca) if n.startswith("OP_")}
     counts: dict[str, int] = {}
     for k in range(f.n_instructions()):
         name = names.get(f.instruction_id(k), "?")
         counts[name] = counts.get(name, 0) + 1
     return counts
+
+
+def work(counts: dict[str, int]) -> int:
+    """The operations of ``counts`` besides reading inputs and writing outputs."""
+    return sum(counts.values()) - counts.get("INPUT", 0) - counts.get("OUTPUT", 0)
+
+
+def fused_operations() -> dict[str, int]:
+    """The composed period function of engine=native."""
+    graph = graph_spec(load_config([*BASE, "engine=native"]))
+    return operations(compose(graph, lower(graph, "gauss_seidel"), STEP).period)
+
+
+def core_operations() -> dict[str, int]:
+    """Per block of the core over native blocks, the operations of its fused call per step (``output_update``
+    or ``advance``, with the run's fixed entries), as vafts_cosim/master/core.py picks them."""
+    out = {}
+    for b in graph_spec(load_config([*BASE, "engine=master", "graph=paper_native"])).blocks:
+        spec = b.spec
+        fixed = spec.fixed_entries(np.array([float(b.parameters[n]) for n in spec.parameter_names]))
+        for name, f in (("output_update", output_update(spec)), ("advance", advance(spec))):
+            if f is not None:
+                out[f"{b.name} {name}"] = work(operations(with_fixed(f, spec, fixed) if fixed else f))
+                break
+    return out
 
 
 def main() -> None:
@@ -211,9 +234,11 @@ def main() -> None:
     ops = fused_operations()
     calls = {k: v for k, v in ops.items() if k in LIBM}
     print(
-        f"fused period: {sum(ops.values()) - ops.get('INPUT', 0) - ops.get('OUTPUT', 0)} operations, "
+        f"fused period: {work(ops)} operations, "
         f"{sum(calls.values())} libm calls ({', '.join(f'{v} {k.lower()}' for k, v in sorted(calls.items()))})"
     )
+    blocks = core_operations()
+    print("core over native blocks, per step: " + ", ".join(f"{k} {v} operations" for k, v in blocks.items()))
     if args.json is not None:
         report = {"step": STEP, "us_per_step": us, "full_run_s": full, "ratios": ratios, "targets": TARGETS}
         args.json.write_text(json.dumps(report, indent=2) + "\n")
