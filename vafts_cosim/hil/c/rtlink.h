@@ -4,10 +4,12 @@
  * wait for the step's wall-clock slot (absolute deadline on CLOCK_MONOTONIC: clock_nanosleep with
  * TIMER_ABSTIME until spin_ns before it, then a busy-wait), send the command, and wait (ppoll) until
  * the slot ends for the state answering it, validating every datagram exactly as
- * vafts_cosim/hil/protocol.py does. vafts_wait() waits for a datagram or an absolute deadline (the
- * device emulator's loop). Nothing here allocates, locks, or calls back into Python: a caller (the
- * Python link through ctypes, or a compiled stepping core) owns the vafts_link struct and calls
- * vafts_link_step once per communication step from one thread.
+ * vafts_cosim/hil/protocol.py does. vafts_wait() waits for a datagram or an absolute deadline.
+ * vafts_device_serve() is the device emulator's servo loop (vafts_cosim/hil/device.py without injected
+ * faults), stepping its plant through the master's compiled core (a function pointer). Nothing here
+ * allocates, locks, or calls back into Python: a caller (the Python link through ctypes, or the
+ * master's compiled core, master/c/core.c) owns the vafts_link struct and calls vafts_link_step once
+ * per communication step from one thread.
  *
  * The packet layout comes from vafts_link_protocol.h, generated from protocol.py (c_header()).
  */
