@@ -60,9 +60,17 @@ def load() -> str:
 
 @contextlib.contextmanager
 def cpu_hog(cpu: int) -> Iterator[None]:
-    """A busy loop pinned to ``cpu`` at normal priority while the context lasts."""
+    """A busy loop pinned to ``cpu`` at normal priority while the context lasts, and never longer: the kernel
+    kills it when this process dies (PR_SET_PDEATHSIG), so a benchmark killed midway leaves no hog behind."""
+    hog = (
+        "import ctypes, os, signal\n"
+        "ctypes.CDLL(None, use_errno=True).prctl(1, signal.SIGKILL)\n"  # PR_SET_PDEATHSIG
+        f"if os.getppid() != {os.getpid()}: raise SystemExit\n"  # the parent died before the prctl
+        f"os.sched_setaffinity(0, {{{cpu}}})\n"
+        "while True: pass"
+    )
     proc = subprocess.Popen(
-        [sys.executable, "-c", f"import os; os.sched_setaffinity(0, {{{cpu}}})\nwhile True: pass"],
+        [sys.executable, "-c", hog],
         stdout=subprocess.DEVNULL,
         stderr=subprocess.DEVNULL,
     )

@@ -178,12 +178,12 @@ def test_killing_the_device_mid_run_ends_in_link_lost_with_a_readable_log(tmp_pa
     assert np.isfinite(positions(log)).all()
 
 
-def test_a_torque_beyond_the_abort_limit_stops_the_compiled_run_before_it_is_sent(tmp_path):
-    # the compiled core checks the record rules before the instant's step: the offending torque never leaves
-    # the host (the Python loop checks each record after its step: one such command leaves, docs/hardware-link.md).
+@pytest.mark.parametrize("loop", [[], ["engine.compiled=false"]], ids=["compiled", "python"])
+def test_a_torque_beyond_the_abort_limit_stops_the_run_before_it_is_sent(tmp_path, loop):
+    # both loops check the record rules before the instant's step: the offending torque never leaves the host.
     # The controller's first torque (the reaching phase, ~0.4 N.m) is far beyond 0.01 N.m: instant 0 breaks it
     with EmulatorProcess(tmp_path / "device", *DEVICE) as device:
-        summary, log = hil(tmp_path, device.port, "sim.duration=1", "sim.torque_abort=0.01")
+        summary, log = hil(tmp_path, device.port, "sim.duration=1", "sim.torque_abort=0.01", *loop)
         counts = device.stop()
     assert summary["status"] == "diverged" and "exceeds sim.torque_abort = 0.01" in summary["message"]
     assert summary["steps"] == summary["link"]["plant"]["steps"] == 0

@@ -48,8 +48,10 @@ class PythonLoop:
 
     def __init__(self, schedule: Schedule, components: list[Component], h: float, policy: StopPolicy) -> None:
         self.s, self.components, self.h, self.policy = schedule, components, h, policy
-        # a run paced to wall-clock time hands over every record at once: a block's write would stall it
-        self.block = 1 if any(isinstance(c, HardwareLink) for c in components) else BLOCK
+        # a run paced to wall-clock time hands over every record at once (a block's write would stall it) and
+        # checks each record before its step, so that a record breaking a rule sends no command to a device
+        self.paced = any(isinstance(c, HardwareLink) for c in components)
+        self.block = 1 if self.paced else BLOCK
         s = schedule
         self.evaluate = [
             (
@@ -91,8 +93,8 @@ class PythonLoop:
                 history[k % len(history)] = bus[s.delay_src]
             rows[r] = bus[:n_out]
             self.filled = r + 1
-            if k == n_steps:
-                break
+            if k == n_steps or (self.paced and self.policy.first(rows[r : r + 1]) is not None):
+                break  # the last instant, or a record the run stops on (deliver says why)
             t = k * h
             for c, idx, m, reset in self.advance_ops:
                 if k % m:
