@@ -5,10 +5,9 @@ jobs:
 - run: collision_damping/0
   command: vafts-sim engine=native log.reproducible=true scenario=collision controller=aftsmc
     sim.duration=3.0 log.every=200 outer_loop=vac sim.step=5.0e-06 scenario.contact.damping=2.5
-  config_sha256: bb398d7dee4f91c4018fc240761b689d01bd45ec19cdf51bc4a7a9cae4be5dbe
+  config_sha256: 55bd703ba127220352c03bd56a60aa009769f6fccd959dddc8919199639ba4ba
   ignored:
   - controller.smc
-  - graph
   - link
   - device
   config:
@@ -174,6 +173,7 @@ jobs:
       ordering: gauss_seidel
       chunk: 2000
       compiled: true
+      ring: 16384
     sim:
       step: 5.0e-06
       duration: 3.0
@@ -185,15 +185,64 @@ jobs:
       encoding: ros2
       reproducible: true
       progress_after: 3.0
+    graph:
+      name: paper_native
+      components:
+        plant:
+          kind: native
+          path: null
+          model: plant
+          link: null
+          step_multiple: 1
+          parameters_from: plant
+          parameters: {}
+        wall:
+          kind: native
+          path: null
+          model: wall
+          link: null
+          step_multiple: 1
+          parameters_from: wall
+          parameters: {}
+        controller:
+          kind: native
+          path: null
+          model: controller
+          link: null
+          step_multiple: 1
+          parameters_from: controller
+          parameters: {}
+      connections:
+      - src: plant.ee_position
+        dst: wall.ee_position
+        delay: 0
+      - src: plant.ee_velocity
+        dst: wall.ee_velocity
+        delay: 0
+      - src: plant.q
+        dst: controller.q
+        delay: 0
+      - src: plant.qd
+        dst: controller.qd
+        delay: 0
+      - src: wall.force
+        dst: controller.force
+        delay: 0
+      - src: wall.force
+        dst: plant.force
+        delay: 0
+      - src: controller.tau
+        dst: plant.tau
+        delay: 0
+      limits: []
     experiment: null
     export_ssp: null
 - run: collision_damping/1
   command: vafts-sim engine=native log.reproducible=true scenario=collision controller=aftsmc
     sim.duration=3.0 log.every=200 outer_loop=vac sim.step=5.0e-06 scenario.contact.damping=7.5
-  config_sha256: 5f2f68cba6332e5bd120c8835e27c01e79fa250da9542d17888f39471e1366a5
+  config_sha256: 7a01c42a10a1ea7dcd3b0aed8d6cad4ffc13a4b61e29e96ab0471c4048863727
   ignored:
   - controller.smc
-  - graph
   - link
   - device
   config:
@@ -359,6 +408,7 @@ jobs:
       ordering: gauss_seidel
       chunk: 2000
       compiled: true
+      ring: 16384
     sim:
       step: 5.0e-06
       duration: 3.0
@@ -370,15 +420,64 @@ jobs:
       encoding: ros2
       reproducible: true
       progress_after: 3.0
+    graph:
+      name: paper_native
+      components:
+        plant:
+          kind: native
+          path: null
+          model: plant
+          link: null
+          step_multiple: 1
+          parameters_from: plant
+          parameters: {}
+        wall:
+          kind: native
+          path: null
+          model: wall
+          link: null
+          step_multiple: 1
+          parameters_from: wall
+          parameters: {}
+        controller:
+          kind: native
+          path: null
+          model: controller
+          link: null
+          step_multiple: 1
+          parameters_from: controller
+          parameters: {}
+      connections:
+      - src: plant.ee_position
+        dst: wall.ee_position
+        delay: 0
+      - src: plant.ee_velocity
+        dst: wall.ee_velocity
+        delay: 0
+      - src: plant.q
+        dst: controller.q
+        delay: 0
+      - src: plant.qd
+        dst: controller.qd
+        delay: 0
+      - src: wall.force
+        dst: controller.force
+        delay: 0
+      - src: wall.force
+        dst: plant.force
+        delay: 0
+      - src: controller.tau
+        dst: plant.tau
+        delay: 0
+      limits: []
     experiment: null
     export_ssp: null
 - run: collision_damping/2
   command: vafts-sim engine=native log.reproducible=true scenario=collision controller=aftsmc
     sim.duration=3.0 log.every=200 outer_loop=fixed_admittance sim.step=5.0e-06 scenario.contact.damping=2.5
-  config_sha256: e16e36277bbf6b06960b21392ba9238cdd475333318d9d9bc63056a4d910dede
+  config_sha256: 339ce001bbee019ed3e0508a903cefa98bde1e57371020b4a1098ec8cc724a2c
   ignored:
   - controller.smc
-  - graph
   - link
   - device
   config:
@@ -544,6 +643,7 @@ jobs:
       ordering: gauss_seidel
       chunk: 2000
       compiled: true
+      ring: 16384
     sim:
       step: 5.0e-06
       duration: 3.0
@@ -555,15 +655,64 @@ jobs:
       encoding: ros2
       reproducible: true
       progress_after: 3.0
+    graph:
+      name: paper_native
+      components:
+        plant:
+          kind: native
+          path: null
+          model: plant
+          link: null
+          step_multiple: 1
+          parameters_from: plant
+          parameters: {}
+        wall:
+          kind: native
+          path: null
+          model: wall
+          link: null
+          step_multiple: 1
+          parameters_from: wall
+          parameters: {}
+        controller:
+          kind: native
+          path: null
+          model: controller
+          link: null
+          step_multiple: 1
+          parameters_from: controller
+          parameters: {}
+      connections:
+      - src: plant.ee_position
+        dst: wall.ee_position
+        delay: 0
+      - src: plant.ee_velocity
+        dst: wall.ee_velocity
+        delay: 0
+      - src: plant.q
+        dst: controller.q
+        delay: 0
+      - src: plant.qd
+        dst: controller.qd
+        delay: 0
+      - src: wall.force
+        dst: controller.force
+        delay: 0
+      - src: wall.force
+        dst: plant.force
+        delay: 0
+      - src: controller.tau
+        dst: plant.tau
+        delay: 0
+      limits: []
     experiment: null
     export_ssp: null
 - run: collision_damping/3
   command: vafts-sim engine=native log.reproducible=true scenario=collision controller=aftsmc
     sim.duration=3.0 log.every=200 outer_loop=fixed_admittance sim.step=5.0e-06 scenario.contact.damping=7.5
-  config_sha256: 58d781dc3f6872a17ea40b6a9106255de73a313a7556d5d46eeabd38478a4cfa
+  config_sha256: 3577f24d23fe898b9c220b452b74da1e6e577a5bae1f7f63c04de69f1b781ffd
   ignored:
   - controller.smc
-  - graph
   - link
   - device
   config:
@@ -729,6 +878,7 @@ jobs:
       ordering: gauss_seidel
       chunk: 2000
       compiled: true
+      ring: 16384
     sim:
       step: 5.0e-06
       duration: 3.0
@@ -740,5 +890,55 @@ jobs:
       encoding: ros2
       reproducible: true
       progress_after: 3.0
+    graph:
+      name: paper_native
+      components:
+        plant:
+          kind: native
+          path: null
+          model: plant
+          link: null
+          step_multiple: 1
+          parameters_from: plant
+          parameters: {}
+        wall:
+          kind: native
+          path: null
+          model: wall
+          link: null
+          step_multiple: 1
+          parameters_from: wall
+          parameters: {}
+        controller:
+          kind: native
+          path: null
+          model: controller
+          link: null
+          step_multiple: 1
+          parameters_from: controller
+          parameters: {}
+      connections:
+      - src: plant.ee_position
+        dst: wall.ee_position
+        delay: 0
+      - src: plant.ee_velocity
+        dst: wall.ee_velocity
+        delay: 0
+      - src: plant.q
+        dst: controller.q
+        delay: 0
+      - src: plant.qd
+        dst: controller.qd
+        delay: 0
+      - src: wall.force
+        dst: controller.force
+        delay: 0
+      - src: wall.force
+        dst: plant.force
+        delay: 0
+      - src: controller.tau
+        dst: plant.tau
+        delay: 0
+      limits: []
     experiment: null
     export_ssp: null

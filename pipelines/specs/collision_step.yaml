@@ -5,10 +5,9 @@ jobs:
 - run: collision_step/0
   command: vafts-sim engine=native log.reproducible=true scenario=collision controller=aftsmc
     sim.duration=3.0 log.every=200 outer_loop=vac sim.step=4e-05
-  config_sha256: 99a2ba83e5aca54028120d5a2fe53476fa33743eee91800405def5ab69c8c9d1
+  config_sha256: d8ed87e786dada04d494d77bc4f9aabe5649777414b145ee88f5fb3e9123afc0
   ignored:
   - controller.smc
-  - graph
   - link
   - device
   config:
@@ -174,6 +173,7 @@ jobs:
       ordering: gauss_seidel
       chunk: 2000
       compiled: true
+      ring: 16384
     sim:
       step: 4.0e-05
       duration: 3.0
@@ -185,15 +185,64 @@ jobs:
       encoding: ros2
       reproducible: true
       progress_after: 3.0
+    graph:
+      name: paper_native
+      components:
+        plant:
+          kind: native
+          path: null
+          model: plant
+          link: null
+          step_multiple: 1
+          parameters_from: plant
+          parameters: {}
+        wall:
+          kind: native
+          path: null
+          model: wall
+          link: null
+          step_multiple: 1
+          parameters_from: wall
+          parameters: {}
+        controller:
+          kind: native
+          path: null
+          model: controller
+          link: null
+          step_multiple: 1
+          parameters_from: controller
+          parameters: {}
+      connections:
+      - src: plant.ee_position
+        dst: wall.ee_position
+        delay: 0
+      - src: plant.ee_velocity
+        dst: wall.ee_velocity
+        delay: 0
+      - src: plant.q
+        dst: controller.q
+        delay: 0
+      - src: plant.qd
+        dst: controller.qd
+        delay: 0
+      - src: wall.force
+        dst: controller.force
+        delay: 0
+      - src: wall.force
+        dst: plant.force
+        delay: 0
+      - src: controller.tau
+        dst: plant.tau
+        delay: 0
+      limits: []
     experiment: null
     export_ssp: null
 - run: collision_step/1
   command: vafts-sim engine=native log.reproducible=true scenario=collision controller=aftsmc
     sim.duration=3.0 log.every=200 outer_loop=vac sim.step=2e-05
-  config_sha256: 25db54665c033ceef7db77baf400fcd1a5915361b2907f7a6b922111f86f94ce
+  config_sha256: 0dd69bf29ed9cc3abc2deea4406daae29410e9fd093ea769e4552c5500ae035d
   ignored:
   - controller.smc
-  - graph
   - link
   - device
   config:
@@ -359,6 +408,7 @@ jobs:
       ordering: gauss_seidel
       chunk: 2000
       compiled: true
+      ring: 16384
     sim:
       step: 2.0e-05
       duration: 3.0
@@ -370,15 +420,64 @@ jobs:
       encoding: ros2
       reproducible: true
       progress_after: 3.0
+    graph:
+      name: paper_native
+      components:
+        plant:
+          kind: native
+          path: null
+          model: plant
+          link: null
+          step_multiple: 1
+          parameters_from: plant
+          parameters: {}
+        wall:
+          kind: native
+          path: null
+          model: wall
+          link: null
+          step_multiple: 1
+          parameters_from: wall
+          parameters: {}
+        controller:
+          kind: native
+          path: null
+          model: controller
+          link: null
+          step_multiple: 1
+          parameters_from: controller
+          parameters: {}
+      connections:
+      - src: plant.ee_position
+        dst: wall.ee_position
+        delay: 0
+      - src: plant.ee_velocity
+        dst: wall.ee_velocity
+        delay: 0
+      - src: plant.q
+        dst: controller.q
+        delay: 0
+      - src: plant.qd
+        dst: controller.qd
+        delay: 0
+      - src: wall.force
+        dst: controller.force
+        delay: 0
+      - src: wall.force
+        dst: plant.force
+        delay: 0
+      - src: controller.tau
+        dst: plant.tau
+        delay: 0
+      limits: []
     experiment: null
     export_ssp: null
 - run: collision_step/2
   command: vafts-sim engine=native log.reproducible=true scenario=collision controller=aftsmc
     sim.duration=3.0 log.every=200 outer_loop=vac sim.step=1e-05
-  config_sha256: 90f5ced915df24ffff2fff7d3c3cd0457aa8d9dc08b35c077556ee0b9ea3dba4
+  config_sha256: b29349636a4795e2e8dcba361b36168bb5f53bdfc6e808bb04502a25689e4e1b
   ignored:
   - controller.smc
-  - graph
   - link
   - device
   config:
@@ -544,6 +643,7 @@ jobs:
       ordering: gauss_seidel
       chunk: 2000
       compiled: true
+      ring: 16384
     sim:
       step: 1.0e-05
       duration: 3.0
@@ -555,15 +655,64 @@ jobs:
       encoding: ros2
       reproducible: true
       progress_after: 3.0
+    graph:
+      name: paper_native
+      components:
+        plant:
+          kind: native
+          path: null
+          model: plant
+          link: null
+          step_multiple: 1
+          parameters_from: plant
+          parameters: {}
+        wall:
+          kind: native
+          path: null
+          model: wall
+          link: null
+          step_multiple: 1
+          parameters_from: wall
+          parameters: {}
+        controller:
+          kind: native
+          path: null
+          model: controller
+          link: null
+          step_multiple: 1
+          parameters_from: controller
+          parameters: {}
+      connections:
+      - src: plant.ee_position
+        dst: wall.ee_position
+        delay: 0
+      - src: plant.ee_velocity
+        dst: wall.ee_velocity
+        delay: 0
+      - src: plant.q
+        dst: controller.q
+        delay: 0
+      - src: plant.qd
+        dst: controller.qd
+        delay: 0
+      - src: wall.force
+        dst: controller.force
+        delay: 0
+      - src: wall.force
+        dst: plant.force
+        delay: 0
+      - src: controller.tau
+        dst: plant.tau
+        delay: 0
+      limits: []
     experiment: null
     export_ssp: null
 - run: collision_step/3
   command: vafts-sim engine=native log.reproducible=true scenario=collision controller=aftsmc
     sim.duration=3.0 log.every=200 outer_loop=vac sim.step=5e-06
-  config_sha256: 24c1918ce20318cb53e5efb11413d6c3f597e1b83791c96aae354688fb51a87e
+  config_sha256: 5ea1f3355f929cd27a912cbbc0f2b317fc2c47dd53dfd6645890c26b8dbbe3d3
   ignored:
   - controller.smc
-  - graph
   - link
   - device
   config:
@@ -729,6 +878,7 @@ jobs:
       ordering: gauss_seidel
       chunk: 2000
       compiled: true
+      ring: 16384
     sim:
       step: 5.0e-06
       duration: 3.0
@@ -740,15 +890,64 @@ jobs:
       encoding: ros2
       reproducible: true
       progress_after: 3.0
+    graph:
+      name: paper_native
+      components:
+        plant:
+          kind: native
+          path: null
+          model: plant
+          link: null
+          step_multiple: 1
+          parameters_from: plant
+          parameters: {}
+        wall:
+          kind: native
+          path: null
+          model: wall
+          link: null
+          step_multiple: 1
+          parameters_from: wall
+          parameters: {}
+        controller:
+          kind: native
+          path: null
+          model: controller
+          link: null
+          step_multiple: 1
+          parameters_from: controller
+          parameters: {}
+      connections:
+      - src: plant.ee_position
+        dst: wall.ee_position
+        delay: 0
+      - src: plant.ee_velocity
+        dst: wall.ee_velocity
+        delay: 0
+      - src: plant.q
+        dst: controller.q
+        delay: 0
+      - src: plant.qd
+        dst: controller.qd
+        delay: 0
+      - src: wall.force
+        dst: controller.force
+        delay: 0
+      - src: wall.force
+        dst: plant.force
+        delay: 0
+      - src: controller.tau
+        dst: plant.tau
+        delay: 0
+      limits: []
     experiment: null
     export_ssp: null
 - run: collision_step/4
   command: vafts-sim engine=native log.reproducible=true scenario=collision controller=aftsmc
     sim.duration=3.0 log.every=200 outer_loop=fixed_admittance sim.step=4e-05
-  config_sha256: d1ca09388b22b665588b6d511921514e2cc85c0e69102fa00b0a75c6b6787e78
+  config_sha256: cf4ee0e67d56a8bc531dd7c4513cde77227668bcbcf31578cb8060a7a650401d
   ignored:
   - controller.smc
-  - graph
   - link
   - device
   config:
@@ -914,6 +1113,7 @@ jobs:
       ordering: gauss_seidel
       chunk: 2000
       compiled: true
+      ring: 16384
     sim:
       step: 4.0e-05
       duration: 3.0
@@ -925,15 +1125,64 @@ jobs:
       encoding: ros2
       reproducible: true
       progress_after: 3.0
+    graph:
+      name: paper_native
+      components:
+        plant:
+          kind: native
+          path: null
+          model: plant
+          link: null
+          step_multiple: 1
+          parameters_from: plant
+          parameters: {}
+        wall:
+          kind: native
+          path: null
+          model: wall
+          link: null
+          step_multiple: 1
+          parameters_from: wall
+          parameters: {}
+        controller:
+          kind: native
+          path: null
+          model: controller
+          link: null
+          step_multiple: 1
+          parameters_from: controller
+          parameters: {}
+      connections:
+      - src: plant.ee_position
+        dst: wall.ee_position
+        delay: 0
+      - src: plant.ee_velocity
+        dst: wall.ee_velocity
+        delay: 0
+      - src: plant.q
+        dst: controller.q
+        delay: 0
+      - src: plant.qd
+        dst: controller.qd
+        delay: 0
+      - src: wall.force
+        dst: controller.force
+        delay: 0
+      - src: wall.force
+        dst: plant.force
+        delay: 0
+      - src: controller.tau
+        dst: plant.tau
+        delay: 0
+      limits: []
     experiment: null
     export_ssp: null
 - run: collision_step/5
   command: vafts-sim engine=native log.reproducible=true scenario=collision controller=aftsmc
     sim.duration=3.0 log.every=200 outer_loop=fixed_admittance sim.step=2e-05
-  config_sha256: 0379bb72ff66e768ce57ea5f9dd34fbebc5996319eb972a07a4602d38ef49151
+  config_sha256: 15e90fa042af0422601e7b4714ad5ceaa497f31de00d48b21c279d4393fd0cb0
   ignored:
   - controller.smc
-  - graph
   - link
   - device
   config:
@@ -1099,6 +1348,7 @@ jobs:
       ordering: gauss_seidel
       chunk: 2000
       compiled: true
+      ring: 16384
     sim:
       step: 2.0e-05
       duration: 3.0
@@ -1110,15 +1360,64 @@ jobs:
       encoding: ros2
       reproducible: true
       progress_after: 3.0
+    graph:
+      name: paper_native
+      components:
+        plant:
+          kind: native
+          path: null
+          model: plant
+          link: null
+          step_multiple: 1
+          parameters_from: plant
+          parameters: {}
+        wall:
+          kind: native
+          path: null
+          model: wall
+          link: null
+          step_multiple: 1
+          parameters_from: wall
+          parameters: {}
+        controller:
+          kind: native
+          path: null
+          model: controller
+          link: null
+          step_multiple: 1
+          parameters_from: controller
+          parameters: {}
+      connections:
+      - src: plant.ee_position
+        dst: wall.ee_position
+        delay: 0
+      - src: plant.ee_velocity
+        dst: wall.ee_velocity
+        delay: 0
+      - src: plant.q
+        dst: controller.q
+        delay: 0
+      - src: plant.qd
+        dst: controller.qd
+        delay: 0
+      - src: wall.force
+        dst: controller.force
+        delay: 0
+      - src: wall.force
+        dst: plant.force
+        delay: 0
+      - src: controller.tau
+        dst: plant.tau
+        delay: 0
+      limits: []
     experiment: null
     export_ssp: null
 - run: collision_step/6
   command: vafts-sim engine=native log.reproducible=true scenario=collision controller=aftsmc
     sim.duration=3.0 log.every=200 outer_loop=fixed_admittance sim.step=1e-05
-  config_sha256: 148e8b811bd85c430d7d2dc71ec40877f64df8fcbfd671d8a3633b0dbc1d972b
+  config_sha256: 274e30d5dbdebea4d8cb50addfdf4003b959f4580abb04c3e9616069f8911432
   ignored:
   - controller.smc
-  - graph
   - link
   - device
   config:
@@ -1284,6 +1583,7 @@ jobs:
       ordering: gauss_seidel
       chunk: 2000
       compiled: true
+      ring: 16384
     sim:
       step: 1.0e-05
       duration: 3.0
@@ -1295,15 +1595,64 @@ jobs:
       encoding: ros2
       reproducible: true
       progress_after: 3.0
+    graph:
+      name: paper_native
+      components:
+        plant:
+          kind: native
+          path: null
+          model: plant
+          link: null
+          step_multiple: 1
+          parameters_from: plant
+          parameters: {}
+        wall:
+          kind: native
+          path: null
+          model: wall
+          link: null
+          step_multiple: 1
+          parameters_from: wall
+          parameters: {}
+        controller:
+          kind: native
+          path: null
+          model: controller
+          link: null
+          step_multiple: 1
+          parameters_from: controller
+          parameters: {}
+      connections:
+      - src: plant.ee_position
+        dst: wall.ee_position
+        delay: 0
+      - src: plant.ee_velocity
+        dst: wall.ee_velocity
+        delay: 0
+      - src: plant.q
+        dst: controller.q
+        delay: 0
+      - src: plant.qd
+        dst: controller.qd
+        delay: 0
+      - src: wall.force
+        dst: controller.force
+        delay: 0
+      - src: wall.force
+        dst: plant.force
+        delay: 0
+      - src: controller.tau
+        dst: plant.tau
+        delay: 0
+      limits: []
     experiment: null
     export_ssp: null
 - run: collision_step/7
   command: vafts-sim engine=native log.reproducible=true scenario=collision controller=aftsmc
     sim.duration=3.0 log.every=200 outer_loop=fixed_admittance sim.step=5e-06
-  config_sha256: 705801a44909e22c8e9fa3dfb9e99f76ef9687f642c025a44cb6df524f3dff79
+  config_sha256: 469250c7c50493d380d299563467b232d27e2e508a17be206dfe004096eb5e19
   ignored:
   - controller.smc
-  - graph
   - link
   - device
   config:
@@ -1469,6 +1818,7 @@ jobs:
       ordering: gauss_seidel
       chunk: 2000
       compiled: true
+      ring: 16384
     sim:
       step: 5.0e-06
       duration: 3.0
@@ -1480,5 +1830,55 @@ jobs:
       encoding: ros2
       reproducible: true
       progress_after: 3.0
+    graph:
+      name: paper_native
+      components:
+        plant:
+          kind: native
+          path: null
+          model: plant
+          link: null
+          step_multiple: 1
+          parameters_from: plant
+          parameters: {}
+        wall:
+          kind: native
+          path: null
+          model: wall
+          link: null
+          step_multiple: 1
+          parameters_from: wall
+          parameters: {}
+        controller:
+          kind: native
+          path: null
+          model: controller
+          link: null
+          step_multiple: 1
+          parameters_from: controller
+          parameters: {}
+      connections:
+      - src: plant.ee_position
+        dst: wall.ee_position
+        delay: 0
+      - src: plant.ee_velocity
+        dst: wall.ee_velocity
+        delay: 0
+      - src: plant.q
+        dst: controller.q
+        delay: 0
+      - src: plant.qd
+        dst: controller.qd
+        delay: 0
+      - src: wall.force
+        dst: controller.force
+        delay: 0
+      - src: wall.force
+        dst: plant.force
+        delay: 0
+      - src: controller.tau
+        dst: plant.tau
+        delay: 0
+      limits: []
     experiment: null
     export_ssp: null

@@ -5,10 +5,9 @@ jobs:
 - run: collision_stiffness/0
   command: vafts-sim engine=native log.reproducible=true scenario=collision controller=aftsmc
     sim.duration=3.0 log.every=200 outer_loop=vac sim.step=5.0e-06 scenario.contact.stiffness=1800.0
-  config_sha256: 6f4639488ae945684df8505eb333e55c7d91379d700b0220926819fadfdcb276
+  config_sha256: f632f1c7a5b95094f2c4a932af01537f23e994bc99da1dfa1f0da3cc5b3b8ac9
   ignored:
   - controller.smc
-  - graph
   - link
   - device
   config:
@@ -174,6 +173,7 @@ jobs:
       ordering: gauss_seidel
       chunk: 2000
       compiled: true
+      ring: 16384
     sim:
       step: 5.0e-06
       duration: 3.0
@@ -185,15 +185,64 @@ jobs:
       encoding: ros2
       reproducible: true
       progress_after: 3.0
+    graph:
+      name: paper_native
+      components:
+        plant:
+          kind: native
+          path: null
+          model: plant
+          link: null
+          step_multiple: 1
+          parameters_from: plant
+          parameters: {}
+        wall:
+          kind: native
+          path: null
+          model: wall
+          link: null
+          step_multiple: 1
+          parameters_from: wall
+          parameters: {}
+        controller:
+          kind: native
+          path: null
+          model: controller
+          link: null
+          step_multiple: 1
+          parameters_from: controller
+          parameters: {}
+      connections:
+      - src: plant.ee_position
+        dst: wall.ee_position
+        delay: 0
+      - src: plant.ee_velocity
+        dst: wall.ee_velocity
+        delay: 0
+      - src: plant.q
+        dst: controller.q
+        delay: 0
+      - src: plant.qd
+        dst: controller.qd
+        delay: 0
+      - src: wall.force
+        dst: controller.force
+        delay: 0
+      - src: wall.force
+        dst: plant.force
+        delay: 0
+      - src: controller.tau
+        dst: plant.tau
+        delay: 0
+      limits: []
     experiment: null
     export_ssp: null
 - run: collision_stiffness/1
   command: vafts-sim engine=native log.reproducible=true scenario=collision controller=aftsmc
     sim.duration=3.0 log.every=200 outer_loop=vac sim.step=5.0e-06 scenario.contact.stiffness=2200.0
-  config_sha256: 019271b5e820cba4ee39ebda91f8972235628983b5cd8b2da3740d73749d3026
+  config_sha256: c0ab0fa14cb74b442910de8f65894ac12b66ce0f54a441dfe707ea599764a73a
   ignored:
   - controller.smc
-  - graph
   - link
   - device
   config:
@@ -359,6 +408,7 @@ jobs:
       ordering: gauss_seidel
       chunk: 2000
       compiled: true
+      ring: 16384
     sim:
       step: 5.0e-06
       duration: 3.0
@@ -370,15 +420,64 @@ jobs:
       encoding: ros2
       reproducible: true
       progress_after: 3.0
+    graph:
+      name: paper_native
+      components:
+        plant:
+          kind: native
+          path: null
+          model: plant
+          link: null
+          step_multiple: 1
+          parameters_from: plant
+          parameters: {}
+        wall:
+          kind: native
+          path: null
+          model: wall
+          link: null
+          step_multiple: 1
+          parameters_from: wall
+          parameters: {}
+        controller:
+          kind: native
+          path: null
+          model: controller
+          link: null
+          step_multiple: 1
+          parameters_from: controller
+          parameters: {}
+      connections:
+      - src: plant.ee_position
+        dst: wall.ee_position
+        delay: 0
+      - src: plant.ee_velocity
+        dst: wall.ee_velocity
+        delay: 0
+      - src: plant.q
+        dst: controller.q
+        delay: 0
+      - src: plant.qd
+        dst: controller.qd
+        delay: 0
+      - src: wall.force
+        dst: controller.force
+        delay: 0
+      - src: wall.force
+        dst: plant.force
+        delay: 0
+      - src: controller.tau
+        dst: plant.tau
+        delay: 0
+      limits: []
     experiment: null
     export_ssp: null
 - run: collision_stiffness/2
   command: vafts-sim engine=native log.reproducible=true scenario=collision controller=aftsmc
     sim.duration=3.0 log.every=200 outer_loop=fixed_admittance sim.step=5.0e-06 scenario.contact.stiffness=1800.0
-  config_sha256: c5a61e4cfdb5282ef0bbf3010acfac63cac69d0c98fd709e46b00e5501eeac92
+  config_sha256: b2d5f8e2544828a3c908970f9e46a3e80de1851d5cbe9d24db7b41a3be11350c
   ignored:
   - controller.smc
-  - graph
   - link
   - device
   config:
@@ -544,6 +643,7 @@ jobs:
       ordering: gauss_seidel
       chunk: 2000
       compiled: true
+      ring: 16384
     sim:
       step: 5.0e-06
       duration: 3.0
@@ -555,15 +655,64 @@ jobs:
       encoding: ros2
       reproducible: true
       progress_after: 3.0
+    graph:
+      name: paper_native
+      components:
+        plant:
+          kind: native
+          path: null
+          model: plant
+          link: null
+          step_multiple: 1
+          parameters_from: plant
+          parameters: {}
+        wall:
+          kind: native
+          path: null
+          model: wall
+          link: null
+          step_multiple: 1
+          parameters_from: wall
+          parameters: {}
+        controller:
+          kind: native
+          path: null
+          model: controller
+          link: null
+          step_multiple: 1
+          parameters_from: controller
+          parameters: {}
+      connections:
+      - src: plant.ee_position
+        dst: wall.ee_position
+        delay: 0
+      - src: plant.ee_velocity
+        dst: wall.ee_velocity
+        delay: 0
+      - src: plant.q
+        dst: controller.q
+        delay: 0
+      - src: plant.qd
+        dst: controller.qd
+        delay: 0
+      - src: wall.force
+        dst: controller.force
+        delay: 0
+      - src: wall.force
+        dst: plant.force
+        delay: 0
+      - src: controller.tau
+        dst: plant.tau
+        delay: 0
+      limits: []
     experiment: null
     export_ssp: null
 - run: collision_stiffness/3
   command: vafts-sim engine=native log.reproducible=true scenario=collision controller=aftsmc
     sim.duration=3.0 log.every=200 outer_loop=fixed_admittance sim.step=5.0e-06 scenario.contact.stiffness=2200.0
-  config_sha256: 14d1d06be143d3fedd3ca0e8a1cb3c594100cda347c3681e3e0e8467ff5ae148
+  config_sha256: fb016fc024d58046ac2dececa093616e77395788745bdaf7069ec6054e03a244
   ignored:
   - controller.smc
-  - graph
   - link
   - device
   config:
@@ -729,6 +878,7 @@ jobs:
       ordering: gauss_seidel
       chunk: 2000
       compiled: true
+      ring: 16384
     sim:
       step: 5.0e-06
       duration: 3.0
@@ -740,5 +890,55 @@ jobs:
       encoding: ros2
       reproducible: true
       progress_after: 3.0
+    graph:
+      name: paper_native
+      components:
+        plant:
+          kind: native
+          path: null
+          model: plant
+          link: null
+          step_multiple: 1
+          parameters_from: plant
+          parameters: {}
+        wall:
+          kind: native
+          path: null
+          model: wall
+          link: null
+          step_multiple: 1
+          parameters_from: wall
+          parameters: {}
+        controller:
+          kind: native
+          path: null
+          model: controller
+          link: null
+          step_multiple: 1
+          parameters_from: controller
+          parameters: {}
+      connections:
+      - src: plant.ee_position
+        dst: wall.ee_position
+        delay: 0
+      - src: plant.ee_velocity
+        dst: wall.ee_velocity
+        delay: 0
+      - src: plant.q
+        dst: controller.q
+        delay: 0
+      - src: plant.qd
+        dst: controller.qd
+        delay: 0
+      - src: wall.force
+        dst: controller.force
+        delay: 0
+      - src: wall.force
+        dst: plant.force
+        delay: 0
+      - src: controller.tau
+        dst: plant.tau
+        delay: 0
+      limits: []
     experiment: null
     export_ssp: null

@@ -3,10 +3,9 @@
 run: fixed_time_aftsmc
 command: vafts-sim engine=native log.reproducible=true experiment=fixed_time experiment.samples=256
   controller=aftsmc sim.step=2.0e-05
-config_sha256: 5b0a8a5519d390d35a7aac7fc0161a11dfdf80becb2d737d0a2c5264f5ef65d4
+config_sha256: a3a666394520cdb4d60ee01dba877c0d781bd2e4ea522b8c7fc90bd9790fbae7
 ignored:
 - controller.smc
-- graph
 - link
 - device
 config:
@@ -172,6 +171,7 @@ config:
     ordering: gauss_seidel
     chunk: 2000
     compiled: true
+    ring: 16384
   sim:
     step: 2.0e-05
     duration: 10.0
@@ -183,6 +183,56 @@ config:
     encoding: ros2
     reproducible: true
     progress_after: 3.0
+  graph:
+    name: paper_native
+    components:
+      plant:
+        kind: native
+        path: null
+        model: plant
+        link: null
+        step_multiple: 1
+        parameters_from: plant
+        parameters: {}
+      wall:
+        kind: native
+        path: null
+        model: wall
+        link: null
+        step_multiple: 1
+        parameters_from: wall
+        parameters: {}
+      controller:
+        kind: native
+        path: null
+        model: controller
+        link: null
+        step_multiple: 1
+        parameters_from: controller
+        parameters: {}
+    connections:
+    - src: plant.ee_position
+      dst: wall.ee_position
+      delay: 0
+    - src: plant.ee_velocity
+      dst: wall.ee_velocity
+      delay: 0
+    - src: plant.q
+      dst: controller.q
+      delay: 0
+    - src: plant.qd
+      dst: controller.qd
+      delay: 0
+    - src: wall.force
+      dst: controller.force
+      delay: 0
+    - src: wall.force
+      dst: plant.force
+      delay: 0
+    - src: controller.tau
+      dst: plant.tau
+      delay: 0
+    limits: []
   experiment:
     name: fixed_time
     samples: 256
@@ -207,7 +257,7 @@ config:
     after_t_max: 1.0
     halvings: 3
     batch: 16
-    chunk: 500
+    chunk: 5000
     workers: null
     shards: 1
     shard: 0

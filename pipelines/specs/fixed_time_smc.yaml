@@ -3,9 +3,8 @@
 run: fixed_time_smc
 command: vafts-sim engine=native log.reproducible=true experiment=fixed_time experiment.samples=128
   controller=smc sim.step=2.0e-05
-config_sha256: 7fd67f80d9fac2847cb5728967076422a68af47e8e29c94bfd965c72af68c1c5
+config_sha256: 3b842c97a4ae4d31aca9f7b1c4eb353cafedc85b01408e0dc5ce27ca81272da8
 ignored:
-- graph
 - link
 - device
 config:
@@ -185,6 +184,7 @@ config:
     ordering: gauss_seidel
     chunk: 2000
     compiled: true
+    ring: 16384
   sim:
     step: 2.0e-05
     duration: 10.0
@@ -196,6 +196,56 @@ config:
     encoding: ros2
     reproducible: true
     progress_after: 3.0
+  graph:
+    name: paper_native
+    components:
+      plant:
+        kind: native
+        path: null
+        model: plant
+        link: null
+        step_multiple: 1
+        parameters_from: plant
+        parameters: {}
+      wall:
+        kind: native
+        path: null
+        model: wall
+        link: null
+        step_multiple: 1
+        parameters_from: wall
+        parameters: {}
+      controller:
+        kind: native
+        path: null
+        model: controller
+        link: null
+        step_multiple: 1
+        parameters_from: controller
+        parameters: {}
+    connections:
+    - src: plant.ee_position
+      dst: wall.ee_position
+      delay: 0
+    - src: plant.ee_velocity
+      dst: wall.ee_velocity
+      delay: 0
+    - src: plant.q
+      dst: controller.q
+      delay: 0
+    - src: plant.qd
+      dst: controller.qd
+      delay: 0
+    - src: wall.force
+      dst: controller.force
+      delay: 0
+    - src: wall.force
+      dst: plant.force
+      delay: 0
+    - src: controller.tau
+      dst: plant.tau
+      delay: 0
+    limits: []
   experiment:
     name: fixed_time
     samples: 128
@@ -220,7 +270,7 @@ config:
     after_t_max: 1.0
     halvings: 3
     batch: 16
-    chunk: 500
+    chunk: 5000
     workers: null
     shards: 1
     shard: 0

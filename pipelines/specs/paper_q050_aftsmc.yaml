@@ -3,10 +3,9 @@
 run: paper_q050_aftsmc
 command: vafts-sim engine=native log.reproducible=true scenario=paper_q050 controller=aftsmc
   outer_loop=none sim.step=2.0e-05 sim.duration=10.0
-config_sha256: 3f7d42215abca167b19417a2bf6c3e0938e18eff88f32bd89a94789576ca8e6d
+config_sha256: 7f1dd26cf5445ecd464d93edba56bbd1a1c1080b953bf5adfde32efb9436c078
 ignored:
 - controller.smc
-- graph
 - link
 - device
 config:
@@ -172,6 +171,7 @@ config:
     ordering: gauss_seidel
     chunk: 2000
     compiled: true
+    ring: 16384
   sim:
     step: 2.0e-05
     duration: 10.0
@@ -183,5 +183,55 @@ config:
     encoding: ros2
     reproducible: true
     progress_after: 3.0
+  graph:
+    name: paper_native
+    components:
+      plant:
+        kind: native
+        path: null
+        model: plant
+        link: null
+        step_multiple: 1
+        parameters_from: plant
+        parameters: {}
+      wall:
+        kind: native
+        path: null
+        model: wall
+        link: null
+        step_multiple: 1
+        parameters_from: wall
+        parameters: {}
+      controller:
+        kind: native
+        path: null
+        model: controller
+        link: null
+        step_multiple: 1
+        parameters_from: controller
+        parameters: {}
+    connections:
+    - src: plant.ee_position
+      dst: wall.ee_position
+      delay: 0
+    - src: plant.ee_velocity
+      dst: wall.ee_velocity
+      delay: 0
+    - src: plant.q
+      dst: controller.q
+      delay: 0
+    - src: plant.qd
+      dst: controller.qd
+      delay: 0
+    - src: wall.force
+      dst: controller.force
+      delay: 0
+    - src: wall.force
+      dst: plant.force
+      delay: 0
+    - src: controller.tau
+      dst: plant.tau
+      delay: 0
+    limits: []
   experiment: null
   export_ssp: null

@@ -3,9 +3,8 @@
 run: paper_q050_smc
 command: vafts-sim engine=native log.reproducible=true scenario=paper_q050 controller=smc
   outer_loop=none sim.step=2.0e-05 sim.duration=10.0
-config_sha256: 77b6f154709fa0c5d312eb45f7bc29953885e0fc58de864a401f3b85e99f3725
+config_sha256: b5561a3a05886728221e856a65cd0fd474e389f36475d05e41682403257db786
 ignored:
-- graph
 - link
 - device
 config:
@@ -185,6 +184,7 @@ config:
     ordering: gauss_seidel
     chunk: 2000
     compiled: true
+    ring: 16384
   sim:
     step: 2.0e-05
     duration: 10.0
@@ -196,5 +196,55 @@ config:
     encoding: ros2
     reproducible: true
     progress_after: 3.0
+  graph:
+    name: paper_native
+    components:
+      plant:
+        kind: native
+        path: null
+        model: plant
+        link: null
+        step_multiple: 1
+        parameters_from: plant
+        parameters: {}
+      wall:
+        kind: native
+        path: null
+        model: wall
+        link: null
+        step_multiple: 1
+        parameters_from: wall
+        parameters: {}
+      controller:
+        kind: native
+        path: null
+        model: controller
+        link: null
+        step_multiple: 1
+        parameters_from: controller
+        parameters: {}
+    connections:
+    - src: plant.ee_position
+      dst: wall.ee_position
+      delay: 0
+    - src: plant.ee_velocity
+      dst: wall.ee_velocity
+      delay: 0
+    - src: plant.q
+      dst: controller.q
+      delay: 0
+    - src: plant.qd
+      dst: controller.qd
+      delay: 0
+    - src: wall.force
+      dst: controller.force
+      delay: 0
+    - src: wall.force
+      dst: plant.force
+      delay: 0
+    - src: controller.tau
+      dst: plant.tau
+      delay: 0
+    limits: []
   experiment: null
   export_ssp: null

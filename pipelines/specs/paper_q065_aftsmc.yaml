@@ -3,10 +3,9 @@
 run: paper_q065_aftsmc
 command: vafts-sim engine=native log.reproducible=true scenario=paper_q065 controller=aftsmc
   outer_loop=none sim.step=2.0e-05 sim.duration=10.0
-config_sha256: d9c2f65d89683392e7418871589acfcd1e39ac183bc34a52b27f9e65405ba00c
+config_sha256: 437806753c0b0c61454927f17c86dcbb3f0b9eefca3825e62584bfa6978b273d
 ignored:
 - controller.smc
-- graph
 - link
 - device
 config:
@@ -172,6 +171,7 @@ config:
     ordering: gauss_seidel
     chunk: 2000
     compiled: true
+    ring: 16384
   sim:
     step: 2.0e-05
     duration: 10.0
@@ -183,5 +183,55 @@ config:
     encoding: ros2
     reproducible: true
     progress_after: 3.0
+  graph:
+    name: paper_native
+    components:
+      plant:
+        kind: native
+        path: null
+        model: plant
+        link: null
+        step_multiple: 1
+        parameters_from: plant
+        parameters: {}
+      wall:
+        kind: native
+        path: null
+        model: wall
+        link: null
+        step_multiple: 1
+        parameters_from: wall
+        parameters: {}
+      controller:
+        kind: native
+        path: null
+        model: controller
+        link: null
+        step_multiple: 1
+        parameters_from: controller
+        parameters: {}
+    connections:
+    - src: plant.ee_position
+      dst: wall.ee_position
+      delay: 0
+    - src: plant.ee_velocity
+      dst: wall.ee_velocity
+      delay: 0
+    - src: plant.q
+      dst: controller.q
+      delay: 0
+    - src: plant.qd
+      dst: controller.qd
+      delay: 0
+    - src: wall.force
+      dst: controller.force
+      delay: 0
+    - src: wall.force
+      dst: plant.force
+      delay: 0
+    - src: controller.tau
+      dst: plant.tau
+      delay: 0
+    limits: []
   experiment: null
   export_ssp: null

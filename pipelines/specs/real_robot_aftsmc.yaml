@@ -3,10 +3,9 @@
 run: real_robot_aftsmc
 command: vafts-sim engine=native log.reproducible=true scenario=real_robot controller=aftsmc
   outer_loop=none sim.duration=20.0
-config_sha256: 583a8a0dc916edcad6519d2c08ed9cb0b6c7c248e3e1666c1b7aa38317834b30
+config_sha256: 2c9a823996c583247fe40ef6f252899a25190ffd30b9fe051a3a433fe368996a
 ignored:
 - controller.smc
-- graph
 - link
 - device
 config:
@@ -172,6 +171,7 @@ config:
     ordering: gauss_seidel
     chunk: 2000
     compiled: true
+    ring: 16384
   sim:
     step: 0.001
     duration: 20.0
@@ -183,5 +183,69 @@ config:
     encoding: ros2
     reproducible: true
     progress_after: 3.0
+  graph:
+    name: robot
+    components:
+      plant:
+        kind: native
+        path: null
+        model: plant
+        link: null
+        step_multiple: 1
+        parameters_from: plant
+        parameters: {}
+      wall:
+        kind: native
+        path: null
+        model: wall
+        link: null
+        step_multiple: 1
+        parameters_from: wall
+        parameters: {}
+      controller:
+        kind: native
+        path: null
+        model: controller
+        link: null
+        step_multiple: 1
+        parameters_from: controller
+        parameters: {}
+      sensor:
+        kind: native
+        path: null
+        model: sensor
+        link: null
+        step_multiple: 1
+        parameters_from: sensor
+        parameters: {}
+    connections:
+    - src: plant.ee_position
+      dst: wall.ee_position
+      delay: 0
+    - src: plant.ee_velocity
+      dst: wall.ee_velocity
+      delay: 0
+    - src: plant.q
+      dst: sensor.q
+      delay: 0
+    - src: plant.qd
+      dst: sensor.qd
+      delay: 0
+    - src: sensor.q
+      dst: controller.q
+      delay: 0
+    - src: sensor.qd
+      dst: controller.qd
+      delay: 0
+    - src: wall.force
+      dst: controller.force
+      delay: 0
+    - src: wall.force
+      dst: plant.force
+      delay: 0
+    - src: controller.tau
+      dst: plant.tau
+      delay: 0
+    limits: []
   experiment: null
   export_ssp: null

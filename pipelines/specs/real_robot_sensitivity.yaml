@@ -6,10 +6,9 @@ jobs:
   command: vafts-sim engine=native log.reproducible=true scenario=real_robot scenario.name=real_robot_sensitivity
     outer_loop=none sim.duration=20.0 log.every=5 controller=aftsmc plant.friction.scale=0
     controller.model.mismatch.size=0
-  config_sha256: 8bca07c17ff8c67280e9ea78db9bf64eafc726ae07da35de72b2f858aa6ac641
+  config_sha256: e8a1fbb5ce22d7e748df4c822f650d4e8c0b6f0b44e73370d66244ffb65a7ecf
   ignored:
   - controller.smc
-  - graph
   - link
   - device
   config:
@@ -175,6 +174,7 @@ jobs:
       ordering: gauss_seidel
       chunk: 2000
       compiled: true
+      ring: 16384
     sim:
       step: 0.001
       duration: 20.0
@@ -186,16 +186,79 @@ jobs:
       encoding: ros2
       reproducible: true
       progress_after: 3.0
+    graph:
+      name: robot
+      components:
+        plant:
+          kind: native
+          path: null
+          model: plant
+          link: null
+          step_multiple: 1
+          parameters_from: plant
+          parameters: {}
+        wall:
+          kind: native
+          path: null
+          model: wall
+          link: null
+          step_multiple: 1
+          parameters_from: wall
+          parameters: {}
+        controller:
+          kind: native
+          path: null
+          model: controller
+          link: null
+          step_multiple: 1
+          parameters_from: controller
+          parameters: {}
+        sensor:
+          kind: native
+          path: null
+          model: sensor
+          link: null
+          step_multiple: 1
+          parameters_from: sensor
+          parameters: {}
+      connections:
+      - src: plant.ee_position
+        dst: wall.ee_position
+        delay: 0
+      - src: plant.ee_velocity
+        dst: wall.ee_velocity
+        delay: 0
+      - src: plant.q
+        dst: sensor.q
+        delay: 0
+      - src: plant.qd
+        dst: sensor.qd
+        delay: 0
+      - src: sensor.q
+        dst: controller.q
+        delay: 0
+      - src: sensor.qd
+        dst: controller.qd
+        delay: 0
+      - src: wall.force
+        dst: controller.force
+        delay: 0
+      - src: wall.force
+        dst: plant.force
+        delay: 0
+      - src: controller.tau
+        dst: plant.tau
+        delay: 0
+      limits: []
     experiment: null
     export_ssp: null
 - run: real_robot_sensitivity/1
   command: vafts-sim engine=native log.reproducible=true scenario=real_robot scenario.name=real_robot_sensitivity
     outer_loop=none sim.duration=20.0 log.every=5 controller=aftsmc plant.friction.scale=0
     controller.model.mismatch.size=0.1
-  config_sha256: 49a8393b50afed891b66dffda1ca3da4225259317751def38bd87edf6d12aa92
+  config_sha256: 8db70374503569bfc7d0d53a64216d1952419c9afe95d087861450b7b60b55ec
   ignored:
   - controller.smc
-  - graph
   - link
   - device
   config:
@@ -361,6 +424,7 @@ jobs:
       ordering: gauss_seidel
       chunk: 2000
       compiled: true
+      ring: 16384
     sim:
       step: 0.001
       duration: 20.0
@@ -372,16 +436,79 @@ jobs:
       encoding: ros2
       reproducible: true
       progress_after: 3.0
+    graph:
+      name: robot
+      components:
+        plant:
+          kind: native
+          path: null
+          model: plant
+          link: null
+          step_multiple: 1
+          parameters_from: plant
+          parameters: {}
+        wall:
+          kind: native
+          path: null
+          model: wall
+          link: null
+          step_multiple: 1
+          parameters_from: wall
+          parameters: {}
+        controller:
+          kind: native
+          path: null
+          model: controller
+          link: null
+          step_multiple: 1
+          parameters_from: controller
+          parameters: {}
+        sensor:
+          kind: native
+          path: null
+          model: sensor
+          link: null
+          step_multiple: 1
+          parameters_from: sensor
+          parameters: {}
+      connections:
+      - src: plant.ee_position
+        dst: wall.ee_position
+        delay: 0
+      - src: plant.ee_velocity
+        dst: wall.ee_velocity
+        delay: 0
+      - src: plant.q
+        dst: sensor.q
+        delay: 0
+      - src: plant.qd
+        dst: sensor.qd
+        delay: 0
+      - src: sensor.q
+        dst: controller.q
+        delay: 0
+      - src: sensor.qd
+        dst: controller.qd
+        delay: 0
+      - src: wall.force
+        dst: controller.force
+        delay: 0
+      - src: wall.force
+        dst: plant.force
+        delay: 0
+      - src: controller.tau
+        dst: plant.tau
+        delay: 0
+      limits: []
     experiment: null
     export_ssp: null
 - run: real_robot_sensitivity/2
   command: vafts-sim engine=native log.reproducible=true scenario=real_robot scenario.name=real_robot_sensitivity
     outer_loop=none sim.duration=20.0 log.every=5 controller=aftsmc plant.friction.scale=0
     controller.model.mismatch.size=0.2
-  config_sha256: 791e8d66365234d967e1371116da61d87bb23afd357c6f4f0734f1a5f8b094fd
+  config_sha256: 70025933adb0b6330e6e0a9893fe9c61b361e59aac9259e7cd3ca68c5bc8a7bf
   ignored:
   - controller.smc
-  - graph
   - link
   - device
   config:
@@ -547,6 +674,7 @@ jobs:
       ordering: gauss_seidel
       chunk: 2000
       compiled: true
+      ring: 16384
     sim:
       step: 0.001
       duration: 20.0
@@ -558,16 +686,79 @@ jobs:
       encoding: ros2
       reproducible: true
       progress_after: 3.0
+    graph:
+      name: robot
+      components:
+        plant:
+          kind: native
+          path: null
+          model: plant
+          link: null
+          step_multiple: 1
+          parameters_from: plant
+          parameters: {}
+        wall:
+          kind: native
+          path: null
+          model: wall
+          link: null
+          step_multiple: 1
+          parameters_from: wall
+          parameters: {}
+        controller:
+          kind: native
+          path: null
+          model: controller
+          link: null
+          step_multiple: 1
+          parameters_from: controller
+          parameters: {}
+        sensor:
+          kind: native
+          path: null
+          model: sensor
+          link: null
+          step_multiple: 1
+          parameters_from: sensor
+          parameters: {}
+      connections:
+      - src: plant.ee_position
+        dst: wall.ee_position
+        delay: 0
+      - src: plant.ee_velocity
+        dst: wall.ee_velocity
+        delay: 0
+      - src: plant.q
+        dst: sensor.q
+        delay: 0
+      - src: plant.qd
+        dst: sensor.qd
+        delay: 0
+      - src: sensor.q
+        dst: controller.q
+        delay: 0
+      - src: sensor.qd
+        dst: controller.qd
+        delay: 0
+      - src: wall.force
+        dst: controller.force
+        delay: 0
+      - src: wall.force
+        dst: plant.force
+        delay: 0
+      - src: controller.tau
+        dst: plant.tau
+        delay: 0
+      limits: []
     experiment: null
     export_ssp: null
 - run: real_robot_sensitivity/3
   command: vafts-sim engine=native log.reproducible=true scenario=real_robot scenario.name=real_robot_sensitivity
     outer_loop=none sim.duration=20.0 log.every=5 controller=aftsmc plant.friction.scale=0
     controller.model.mismatch.size=0.3
-  config_sha256: c5d0fedc644f108f9850e1343c4684e353d96ceacaccb8c103b8d66213657e1c
+  config_sha256: 7022a572811c3c7b12656dc093b07c23e3d6cbec1ce18bd26b45ebd86ab87c1d
   ignored:
   - controller.smc
-  - graph
   - link
   - device
   config:
@@ -733,6 +924,7 @@ jobs:
       ordering: gauss_seidel
       chunk: 2000
       compiled: true
+      ring: 16384
     sim:
       step: 0.001
       duration: 20.0
@@ -744,16 +936,79 @@ jobs:
       encoding: ros2
       reproducible: true
       progress_after: 3.0
+    graph:
+      name: robot
+      components:
+        plant:
+          kind: native
+          path: null
+          model: plant
+          link: null
+          step_multiple: 1
+          parameters_from: plant
+          parameters: {}
+        wall:
+          kind: native
+          path: null
+          model: wall
+          link: null
+          step_multiple: 1
+          parameters_from: wall
+          parameters: {}
+        controller:
+          kind: native
+          path: null
+          model: controller
+          link: null
+          step_multiple: 1
+          parameters_from: controller
+          parameters: {}
+        sensor:
+          kind: native
+          path: null
+          model: sensor
+          link: null
+          step_multiple: 1
+          parameters_from: sensor
+          parameters: {}
+      connections:
+      - src: plant.ee_position
+        dst: wall.ee_position
+        delay: 0
+      - src: plant.ee_velocity
+        dst: wall.ee_velocity
+        delay: 0
+      - src: plant.q
+        dst: sensor.q
+        delay: 0
+      - src: plant.qd
+        dst: sensor.qd
+        delay: 0
+      - src: sensor.q
+        dst: controller.q
+        delay: 0
+      - src: sensor.qd
+        dst: controller.qd
+        delay: 0
+      - src: wall.force
+        dst: controller.force
+        delay: 0
+      - src: wall.force
+        dst: plant.force
+        delay: 0
+      - src: controller.tau
+        dst: plant.tau
+        delay: 0
+      limits: []
     experiment: null
     export_ssp: null
 - run: real_robot_sensitivity/4
   command: vafts-sim engine=native log.reproducible=true scenario=real_robot scenario.name=real_robot_sensitivity
     outer_loop=none sim.duration=20.0 log.every=5 controller=aftsmc plant.friction.scale=1
     controller.model.mismatch.size=0
-  config_sha256: cfac9e0917b3a3055ec432ffb6482f5610d0eb57df8be9dd93747dfd4039bd58
+  config_sha256: 98295bc827abd9e25e1510b8351f741b91f50918e77ec982d4cfc6a7bad26eb7
   ignored:
   - controller.smc
-  - graph
   - link
   - device
   config:
@@ -919,6 +1174,7 @@ jobs:
       ordering: gauss_seidel
       chunk: 2000
       compiled: true
+      ring: 16384
     sim:
       step: 0.001
       duration: 20.0
@@ -930,16 +1186,79 @@ jobs:
       encoding: ros2
       reproducible: true
       progress_after: 3.0
+    graph:
+      name: robot
+      components:
+        plant:
+          kind: native
+          path: null
+          model: plant
+          link: null
+          step_multiple: 1
+          parameters_from: plant
+          parameters: {}
+        wall:
+          kind: native
+          path: null
+          model: wall
+          link: null
+          step_multiple: 1
+          parameters_from: wall
+          parameters: {}
+        controller:
+          kind: native
+          path: null
+          model: controller
+          link: null
+          step_multiple: 1
+          parameters_from: controller
+          parameters: {}
+        sensor:
+          kind: native
+          path: null
+          model: sensor
+          link: null
+          step_multiple: 1
+          parameters_from: sensor
+          parameters: {}
+      connections:
+      - src: plant.ee_position
+        dst: wall.ee_position
+        delay: 0
+      - src: plant.ee_velocity
+        dst: wall.ee_velocity
+        delay: 0
+      - src: plant.q
+        dst: sensor.q
+        delay: 0
+      - src: plant.qd
+        dst: sensor.qd
+        delay: 0
+      - src: sensor.q
+        dst: controller.q
+        delay: 0
+      - src: sensor.qd
+        dst: controller.qd
+        delay: 0
+      - src: wall.force
+        dst: controller.force
+        delay: 0
+      - src: wall.force
+        dst: plant.force
+        delay: 0
+      - src: controller.tau
+        dst: plant.tau
+        delay: 0
+      limits: []
     experiment: null
     export_ssp: null
 - run: real_robot_sensitivity/5
   command: vafts-sim engine=native log.reproducible=true scenario=real_robot scenario.name=real_robot_sensitivity
     outer_loop=none sim.duration=20.0 log.every=5 controller=aftsmc plant.friction.scale=1
     controller.model.mismatch.size=0.1
-  config_sha256: ebc6488ebee72e7e1327d34545f51d2d19253eb1798af46989c8809f41c7a033
+  config_sha256: c7e73ff31e05251a24672b06a568c6a2336cb059521942765e08d59fd91d6306
   ignored:
   - controller.smc
-  - graph
   - link
   - device
   config:
@@ -1105,6 +1424,7 @@ jobs:
       ordering: gauss_seidel
       chunk: 2000
       compiled: true
+      ring: 16384
     sim:
       step: 0.001
       duration: 20.0
@@ -1116,16 +1436,79 @@ jobs:
       encoding: ros2
       reproducible: true
       progress_after: 3.0
+    graph:
+      name: robot
+      components:
+        plant:
+          kind: native
+          path: null
+          model: plant
+          link: null
+          step_multiple: 1
+          parameters_from: plant
+          parameters: {}
+        wall:
+          kind: native
+          path: null
+          model: wall
+          link: null
+          step_multiple: 1
+          parameters_from: wall
+          parameters: {}
+        controller:
+          kind: native
+          path: null
+          model: controller
+          link: null
+          step_multiple: 1
+          parameters_from: controller
+          parameters: {}
+        sensor:
+          kind: native
+          path: null
+          model: sensor
+          link: null
+          step_multiple: 1
+          parameters_from: sensor
+          parameters: {}
+      connections:
+      - src: plant.ee_position
+        dst: wall.ee_position
+        delay: 0
+      - src: plant.ee_velocity
+        dst: wall.ee_velocity
+        delay: 0
+      - src: plant.q
+        dst: sensor.q
+        delay: 0
+      - src: plant.qd
+        dst: sensor.qd
+        delay: 0
+      - src: sensor.q
+        dst: controller.q
+        delay: 0
+      - src: sensor.qd
+        dst: controller.qd
+        delay: 0
+      - src: wall.force
+        dst: controller.force
+        delay: 0
+      - src: wall.force
+        dst: plant.force
+        delay: 0
+      - src: controller.tau
+        dst: plant.tau
+        delay: 0
+      limits: []
     experiment: null
     export_ssp: null
 - run: real_robot_sensitivity/6
   command: vafts-sim engine=native log.reproducible=true scenario=real_robot scenario.name=real_robot_sensitivity
     outer_loop=none sim.duration=20.0 log.every=5 controller=aftsmc plant.friction.scale=1
     controller.model.mismatch.size=0.2
-  config_sha256: d6437cf85ed8d01ff3b85993592d7c534b40b485e38c74d577823f2af7a6e721
+  config_sha256: 5e130cb7c83492c67de0e7f8efbe064297362cfff7fcfd3b9591b046e5fb06d7
   ignored:
   - controller.smc
-  - graph
   - link
   - device
   config:
@@ -1291,6 +1674,7 @@ jobs:
       ordering: gauss_seidel
       chunk: 2000
       compiled: true
+      ring: 16384
     sim:
       step: 0.001
       duration: 20.0
@@ -1302,16 +1686,79 @@ jobs:
       encoding: ros2
       reproducible: true
       progress_after: 3.0
+    graph:
+      name: robot
+      components:
+        plant:
+          kind: native
+          path: null
+          model: plant
+          link: null
+          step_multiple: 1
+          parameters_from: plant
+          parameters: {}
+        wall:
+          kind: native
+          path: null
+          model: wall
+          link: null
+          step_multiple: 1
+          parameters_from: wall
+          parameters: {}
+        controller:
+          kind: native
+          path: null
+          model: controller
+          link: null
+          step_multiple: 1
+          parameters_from: controller
+          parameters: {}
+        sensor:
+          kind: native
+          path: null
+          model: sensor
+          link: null
+          step_multiple: 1
+          parameters_from: sensor
+          parameters: {}
+      connections:
+      - src: plant.ee_position
+        dst: wall.ee_position
+        delay: 0
+      - src: plant.ee_velocity
+        dst: wall.ee_velocity
+        delay: 0
+      - src: plant.q
+        dst: sensor.q
+        delay: 0
+      - src: plant.qd
+        dst: sensor.qd
+        delay: 0
+      - src: sensor.q
+        dst: controller.q
+        delay: 0
+      - src: sensor.qd
+        dst: controller.qd
+        delay: 0
+      - src: wall.force
+        dst: controller.force
+        delay: 0
+      - src: wall.force
+        dst: plant.force
+        delay: 0
+      - src: controller.tau
+        dst: plant.tau
+        delay: 0
+      limits: []
     experiment: null
     export_ssp: null
 - run: real_robot_sensitivity/7
   command: vafts-sim engine=native log.reproducible=true scenario=real_robot scenario.name=real_robot_sensitivity
     outer_loop=none sim.duration=20.0 log.every=5 controller=aftsmc plant.friction.scale=1
     controller.model.mismatch.size=0.3
-  config_sha256: 5c0ca59630b07a8496f0189fd227b41280ad1937742961337d662a8ada2470e1
+  config_sha256: f934fef1ba49901095a12d5d60a22e3fe0d186f0d4756abfb6e437e080c6e008
   ignored:
   - controller.smc
-  - graph
   - link
   - device
   config:
@@ -1477,6 +1924,7 @@ jobs:
       ordering: gauss_seidel
       chunk: 2000
       compiled: true
+      ring: 16384
     sim:
       step: 0.001
       duration: 20.0
@@ -1488,16 +1936,79 @@ jobs:
       encoding: ros2
       reproducible: true
       progress_after: 3.0
+    graph:
+      name: robot
+      components:
+        plant:
+          kind: native
+          path: null
+          model: plant
+          link: null
+          step_multiple: 1
+          parameters_from: plant
+          parameters: {}
+        wall:
+          kind: native
+          path: null
+          model: wall
+          link: null
+          step_multiple: 1
+          parameters_from: wall
+          parameters: {}
+        controller:
+          kind: native
+          path: null
+          model: controller
+          link: null
+          step_multiple: 1
+          parameters_from: controller
+          parameters: {}
+        sensor:
+          kind: native
+          path: null
+          model: sensor
+          link: null
+          step_multiple: 1
+          parameters_from: sensor
+          parameters: {}
+      connections:
+      - src: plant.ee_position
+        dst: wall.ee_position
+        delay: 0
+      - src: plant.ee_velocity
+        dst: wall.ee_velocity
+        delay: 0
+      - src: plant.q
+        dst: sensor.q
+        delay: 0
+      - src: plant.qd
+        dst: sensor.qd
+        delay: 0
+      - src: sensor.q
+        dst: controller.q
+        delay: 0
+      - src: sensor.qd
+        dst: controller.qd
+        delay: 0
+      - src: wall.force
+        dst: controller.force
+        delay: 0
+      - src: wall.force
+        dst: plant.force
+        delay: 0
+      - src: controller.tau
+        dst: plant.tau
+        delay: 0
+      limits: []
     experiment: null
     export_ssp: null
 - run: real_robot_sensitivity/8
   command: vafts-sim engine=native log.reproducible=true scenario=real_robot scenario.name=real_robot_sensitivity
     outer_loop=none sim.duration=20.0 log.every=5 controller=aftsmc plant.friction.scale=2
     controller.model.mismatch.size=0
-  config_sha256: 3f1aab8fded2b8b7a36e6159a8bcce94bfa4fd9a5c9e7ef151e566f2f0a06820
+  config_sha256: d6a590963669ae3f573339fea6313fcd39a8da64b728d0936d47d4a0c2467354
   ignored:
   - controller.smc
-  - graph
   - link
   - device
   config:
@@ -1663,6 +2174,7 @@ jobs:
       ordering: gauss_seidel
       chunk: 2000
       compiled: true
+      ring: 16384
     sim:
       step: 0.001
       duration: 20.0
@@ -1674,16 +2186,79 @@ jobs:
       encoding: ros2
       reproducible: true
       progress_after: 3.0
+    graph:
+      name: robot
+      components:
+        plant:
+          kind: native
+          path: null
+          model: plant
+          link: null
+          step_multiple: 1
+          parameters_from: plant
+          parameters: {}
+        wall:
+          kind: native
+          path: null
+          model: wall
+          link: null
+          step_multiple: 1
+          parameters_from: wall
+          parameters: {}
+        controller:
+          kind: native
+          path: null
+          model: controller
+          link: null
+          step_multiple: 1
+          parameters_from: controller
+          parameters: {}
+        sensor:
+          kind: native
+          path: null
+          model: sensor
+          link: null
+          step_multiple: 1
+          parameters_from: sensor
+          parameters: {}
+      connections:
+      - src: plant.ee_position
+        dst: wall.ee_position
+        delay: 0
+      - src: plant.ee_velocity
+        dst: wall.ee_velocity
+        delay: 0
+      - src: plant.q
+        dst: sensor.q
+        delay: 0
+      - src: plant.qd
+        dst: sensor.qd
+        delay: 0
+      - src: sensor.q
+        dst: controller.q
+        delay: 0
+      - src: sensor.qd
+        dst: controller.qd
+        delay: 0
+      - src: wall.force
+        dst: controller.force
+        delay: 0
+      - src: wall.force
+        dst: plant.force
+        delay: 0
+      - src: controller.tau
+        dst: plant.tau
+        delay: 0
+      limits: []
     experiment: null
     export_ssp: null
 - run: real_robot_sensitivity/9
   command: vafts-sim engine=native log.reproducible=true scenario=real_robot scenario.name=real_robot_sensitivity
     outer_loop=none sim.duration=20.0 log.every=5 controller=aftsmc plant.friction.scale=2
     controller.model.mismatch.size=0.1
-  config_sha256: f1139dc6ac6fd28a64d40cf39d02e594e2e4cb4941b64ad12d5a291a083158f7
+  config_sha256: 3abe2fa1852e7582d5ca6633be9a2ac9015823ec529417221228d655587ba34b
   ignored:
   - controller.smc
-  - graph
   - link
   - device
   config:
@@ -1849,6 +2424,7 @@ jobs:
       ordering: gauss_seidel
       chunk: 2000
       compiled: true
+      ring: 16384
     sim:
       step: 0.001
       duration: 20.0
@@ -1860,16 +2436,79 @@ jobs:
       encoding: ros2
       reproducible: true
       progress_after: 3.0
+    graph:
+      name: robot
+      components:
+        plant:
+          kind: native
+          path: null
+          model: plant
+          link: null
+          step_multiple: 1
+          parameters_from: plant
+          parameters: {}
+        wall:
+          kind: native
+          path: null
+          model: wall
+          link: null
+          step_multiple: 1
+          parameters_from: wall
+          parameters: {}
+        controller:
+          kind: native
+          path: null
+          model: controller
+          link: null
+          step_multiple: 1
+          parameters_from: controller
+          parameters: {}
+        sensor:
+          kind: native
+          path: null
+          model: sensor
+          link: null
+          step_multiple: 1
+          parameters_from: sensor
+          parameters: {}
+      connections:
+      - src: plant.ee_position
+        dst: wall.ee_position
+        delay: 0
+      - src: plant.ee_velocity
+        dst: wall.ee_velocity
+        delay: 0
+      - src: plant.q
+        dst: sensor.q
+        delay: 0
+      - src: plant.qd
+        dst: sensor.qd
+        delay: 0
+      - src: sensor.q
+        dst: controller.q
+        delay: 0
+      - src: sensor.qd
+        dst: controller.qd
+        delay: 0
+      - src: wall.force
+        dst: controller.force
+        delay: 0
+      - src: wall.force
+        dst: plant.force
+        delay: 0
+      - src: controller.tau
+        dst: plant.tau
+        delay: 0
+      limits: []
     experiment: null
     export_ssp: null
 - run: real_robot_sensitivity/10
   command: vafts-sim engine=native log.reproducible=true scenario=real_robot scenario.name=real_robot_sensitivity
     outer_loop=none sim.duration=20.0 log.every=5 controller=aftsmc plant.friction.scale=2
     controller.model.mismatch.size=0.2
-  config_sha256: 06b6b8c91c7aff44b03cf3f77096b627216739b8ce5b1cb7b9e0c3df10c55aee
+  config_sha256: 7cd8aaa6da9d7811ed2cee4dcec68039ac90aa783fa30723d1448c2bd155d058
   ignored:
   - controller.smc
-  - graph
   - link
   - device
   config:
@@ -2035,6 +2674,7 @@ jobs:
       ordering: gauss_seidel
       chunk: 2000
       compiled: true
+      ring: 16384
     sim:
       step: 0.001
       duration: 20.0
@@ -2046,16 +2686,79 @@ jobs:
       encoding: ros2
       reproducible: true
       progress_after: 3.0
+    graph:
+      name: robot
+      components:
+        plant:
+          kind: native
+          path: null
+          model: plant
+          link: null
+          step_multiple: 1
+          parameters_from: plant
+          parameters: {}
+        wall:
+          kind: native
+          path: null
+          model: wall
+          link: null
+          step_multiple: 1
+          parameters_from: wall
+          parameters: {}
+        controller:
+          kind: native
+          path: null
+          model: controller
+          link: null
+          step_multiple: 1
+          parameters_from: controller
+          parameters: {}
+        sensor:
+          kind: native
+          path: null
+          model: sensor
+          link: null
+          step_multiple: 1
+          parameters_from: sensor
+          parameters: {}
+      connections:
+      - src: plant.ee_position
+        dst: wall.ee_position
+        delay: 0
+      - src: plant.ee_velocity
+        dst: wall.ee_velocity
+        delay: 0
+      - src: plant.q
+        dst: sensor.q
+        delay: 0
+      - src: plant.qd
+        dst: sensor.qd
+        delay: 0
+      - src: sensor.q
+        dst: controller.q
+        delay: 0
+      - src: sensor.qd
+        dst: controller.qd
+        delay: 0
+      - src: wall.force
+        dst: controller.force
+        delay: 0
+      - src: wall.force
+        dst: plant.force
+        delay: 0
+      - src: controller.tau
+        dst: plant.tau
+        delay: 0
+      limits: []
     experiment: null
     export_ssp: null
 - run: real_robot_sensitivity/11
   command: vafts-sim engine=native log.reproducible=true scenario=real_robot scenario.name=real_robot_sensitivity
     outer_loop=none sim.duration=20.0 log.every=5 controller=aftsmc plant.friction.scale=2
     controller.model.mismatch.size=0.3
-  config_sha256: afa7b64504200cc67f5a0161127cd00675fd72db4985833fe4f4ea551c27f095
+  config_sha256: b158b03825a3afe45234140d468130895e95ca773ccd7538d923032442f88821
   ignored:
   - controller.smc
-  - graph
   - link
   - device
   config:
@@ -2221,6 +2924,7 @@ jobs:
       ordering: gauss_seidel
       chunk: 2000
       compiled: true
+      ring: 16384
     sim:
       step: 0.001
       duration: 20.0
@@ -2232,16 +2936,79 @@ jobs:
       encoding: ros2
       reproducible: true
       progress_after: 3.0
+    graph:
+      name: robot
+      components:
+        plant:
+          kind: native
+          path: null
+          model: plant
+          link: null
+          step_multiple: 1
+          parameters_from: plant
+          parameters: {}
+        wall:
+          kind: native
+          path: null
+          model: wall
+          link: null
+          step_multiple: 1
+          parameters_from: wall
+          parameters: {}
+        controller:
+          kind: native
+          path: null
+          model: controller
+          link: null
+          step_multiple: 1
+          parameters_from: controller
+          parameters: {}
+        sensor:
+          kind: native
+          path: null
+          model: sensor
+          link: null
+          step_multiple: 1
+          parameters_from: sensor
+          parameters: {}
+      connections:
+      - src: plant.ee_position
+        dst: wall.ee_position
+        delay: 0
+      - src: plant.ee_velocity
+        dst: wall.ee_velocity
+        delay: 0
+      - src: plant.q
+        dst: sensor.q
+        delay: 0
+      - src: plant.qd
+        dst: sensor.qd
+        delay: 0
+      - src: sensor.q
+        dst: controller.q
+        delay: 0
+      - src: sensor.qd
+        dst: controller.qd
+        delay: 0
+      - src: wall.force
+        dst: controller.force
+        delay: 0
+      - src: wall.force
+        dst: plant.force
+        delay: 0
+      - src: controller.tau
+        dst: plant.tau
+        delay: 0
+      limits: []
     experiment: null
     export_ssp: null
 - run: real_robot_sensitivity/12
   command: vafts-sim engine=native log.reproducible=true scenario=real_robot scenario.name=real_robot_sensitivity
     outer_loop=none sim.duration=20.0 log.every=5 controller=aftsmc plant.friction.scale=4
     controller.model.mismatch.size=0
-  config_sha256: abf0a5382218cb7f4e7c4ff770fb740d1e1558236165bb9a984df323473a2ba9
+  config_sha256: c873d3b7eecea772de79fa3b9cc71922413d6df02cfbe518928d70a100479ab7
   ignored:
   - controller.smc
-  - graph
   - link
   - device
   config:
@@ -2407,6 +3174,7 @@ jobs:
       ordering: gauss_seidel
       chunk: 2000
       compiled: true
+      ring: 16384
     sim:
       step: 0.001
       duration: 20.0
@@ -2418,16 +3186,79 @@ jobs:
       encoding: ros2
       reproducible: true
       progress_after: 3.0
+    graph:
+      name: robot
+      components:
+        plant:
+          kind: native
+          path: null
+          model: plant
+          link: null
+          step_multiple: 1
+          parameters_from: plant
+          parameters: {}
+        wall:
+          kind: native
+          path: null
+          model: wall
+          link: null
+          step_multiple: 1
+          parameters_from: wall
+          parameters: {}
+        controller:
+          kind: native
+          path: null
+          model: controller
+          link: null
+          step_multiple: 1
+          parameters_from: controller
+          parameters: {}
+        sensor:
+          kind: native
+          path: null
+          model: sensor
+          link: null
+          step_multiple: 1
+          parameters_from: sensor
+          parameters: {}
+      connections:
+      - src: plant.ee_position
+        dst: wall.ee_position
+        delay: 0
+      - src: plant.ee_velocity
+        dst: wall.ee_velocity
+        delay: 0
+      - src: plant.q
+        dst: sensor.q
+        delay: 0
+      - src: plant.qd
+        dst: sensor.qd
+        delay: 0
+      - src: sensor.q
+        dst: controller.q
+        delay: 0
+      - src: sensor.qd
+        dst: controller.qd
+        delay: 0
+      - src: wall.force
+        dst: controller.force
+        delay: 0
+      - src: wall.force
+        dst: plant.force
+        delay: 0
+      - src: controller.tau
+        dst: plant.tau
+        delay: 0
+      limits: []
     experiment: null
     export_ssp: null
 - run: real_robot_sensitivity/13
   command: vafts-sim engine=native log.reproducible=true scenario=real_robot scenario.name=real_robot_sensitivity
     outer_loop=none sim.duration=20.0 log.every=5 controller=aftsmc plant.friction.scale=4
     controller.model.mismatch.size=0.1
-  config_sha256: 823743e69e53c7f2de872f9b72fde824eeeaf8689f2957799151389f0dce15cc
+  config_sha256: 84de6263ce980b9add34600c385006198a4ff15bf9c560719c01a30b869eebe3
   ignored:
   - controller.smc
-  - graph
   - link
   - device
   config:
@@ -2593,6 +3424,7 @@ jobs:
       ordering: gauss_seidel
       chunk: 2000
       compiled: true
+      ring: 16384
     sim:
       step: 0.001
       duration: 20.0
@@ -2604,16 +3436,79 @@ jobs:
       encoding: ros2
       reproducible: true
       progress_after: 3.0
+    graph:
+      name: robot
+      components:
+        plant:
+          kind: native
+          path: null
+          model: plant
+          link: null
+          step_multiple: 1
+          parameters_from: plant
+          parameters: {}
+        wall:
+          kind: native
+          path: null
+          model: wall
+          link: null
+          step_multiple: 1
+          parameters_from: wall
+          parameters: {}
+        controller:
+          kind: native
+          path: null
+          model: controller
+          link: null
+          step_multiple: 1
+          parameters_from: controller
+          parameters: {}
+        sensor:
+          kind: native
+          path: null
+          model: sensor
+          link: null
+          step_multiple: 1
+          parameters_from: sensor
+          parameters: {}
+      connections:
+      - src: plant.ee_position
+        dst: wall.ee_position
+        delay: 0
+      - src: plant.ee_velocity
+        dst: wall.ee_velocity
+        delay: 0
+      - src: plant.q
+        dst: sensor.q
+        delay: 0
+      - src: plant.qd
+        dst: sensor.qd
+        delay: 0
+      - src: sensor.q
+        dst: controller.q
+        delay: 0
+      - src: sensor.qd
+        dst: controller.qd
+        delay: 0
+      - src: wall.force
+        dst: controller.force
+        delay: 0
+      - src: wall.force
+        dst: plant.force
+        delay: 0
+      - src: controller.tau
+        dst: plant.tau
+        delay: 0
+      limits: []
     experiment: null
     export_ssp: null
 - run: real_robot_sensitivity/14
   command: vafts-sim engine=native log.reproducible=true scenario=real_robot scenario.name=real_robot_sensitivity
     outer_loop=none sim.duration=20.0 log.every=5 controller=aftsmc plant.friction.scale=4
     controller.model.mismatch.size=0.2
-  config_sha256: c54af48f4ba0f37b5188c0980b1b6ed74cebaa92b6d4983f49daf904c7d0ae74
+  config_sha256: 237db406fedffcf4e5ec720a915ed6b845e960b5fd874751ea8a6410c46f699d
   ignored:
   - controller.smc
-  - graph
   - link
   - device
   config:
@@ -2779,6 +3674,7 @@ jobs:
       ordering: gauss_seidel
       chunk: 2000
       compiled: true
+      ring: 16384
     sim:
       step: 0.001
       duration: 20.0
@@ -2790,16 +3686,79 @@ jobs:
       encoding: ros2
       reproducible: true
       progress_after: 3.0
+    graph:
+      name: robot
+      components:
+        plant:
+          kind: native
+          path: null
+          model: plant
+          link: null
+          step_multiple: 1
+          parameters_from: plant
+          parameters: {}
+        wall:
+          kind: native
+          path: null
+          model: wall
+          link: null
+          step_multiple: 1
+          parameters_from: wall
+          parameters: {}
+        controller:
+          kind: native
+          path: null
+          model: controller
+          link: null
+          step_multiple: 1
+          parameters_from: controller
+          parameters: {}
+        sensor:
+          kind: native
+          path: null
+          model: sensor
+          link: null
+          step_multiple: 1
+          parameters_from: sensor
+          parameters: {}
+      connections:
+      - src: plant.ee_position
+        dst: wall.ee_position
+        delay: 0
+      - src: plant.ee_velocity
+        dst: wall.ee_velocity
+        delay: 0
+      - src: plant.q
+        dst: sensor.q
+        delay: 0
+      - src: plant.qd
+        dst: sensor.qd
+        delay: 0
+      - src: sensor.q
+        dst: controller.q
+        delay: 0
+      - src: sensor.qd
+        dst: controller.qd
+        delay: 0
+      - src: wall.force
+        dst: controller.force
+        delay: 0
+      - src: wall.force
+        dst: plant.force
+        delay: 0
+      - src: controller.tau
+        dst: plant.tau
+        delay: 0
+      limits: []
     experiment: null
     export_ssp: null
 - run: real_robot_sensitivity/15
   command: vafts-sim engine=native log.reproducible=true scenario=real_robot scenario.name=real_robot_sensitivity
     outer_loop=none sim.duration=20.0 log.every=5 controller=aftsmc plant.friction.scale=4
     controller.model.mismatch.size=0.3
-  config_sha256: 44e73655bac7377225e178994503156d9d72f81e9665da0d0afd54b1c61351f1
+  config_sha256: 6b4cc2b81ac45565d505303966c2fdc0b375138d4cd1fd4ef2d844f8ace9acfe
   ignored:
   - controller.smc
-  - graph
   - link
   - device
   config:
@@ -2965,6 +3924,7 @@ jobs:
       ordering: gauss_seidel
       chunk: 2000
       compiled: true
+      ring: 16384
     sim:
       step: 0.001
       duration: 20.0
@@ -2976,15 +3936,78 @@ jobs:
       encoding: ros2
       reproducible: true
       progress_after: 3.0
+    graph:
+      name: robot
+      components:
+        plant:
+          kind: native
+          path: null
+          model: plant
+          link: null
+          step_multiple: 1
+          parameters_from: plant
+          parameters: {}
+        wall:
+          kind: native
+          path: null
+          model: wall
+          link: null
+          step_multiple: 1
+          parameters_from: wall
+          parameters: {}
+        controller:
+          kind: native
+          path: null
+          model: controller
+          link: null
+          step_multiple: 1
+          parameters_from: controller
+          parameters: {}
+        sensor:
+          kind: native
+          path: null
+          model: sensor
+          link: null
+          step_multiple: 1
+          parameters_from: sensor
+          parameters: {}
+      connections:
+      - src: plant.ee_position
+        dst: wall.ee_position
+        delay: 0
+      - src: plant.ee_velocity
+        dst: wall.ee_velocity
+        delay: 0
+      - src: plant.q
+        dst: sensor.q
+        delay: 0
+      - src: plant.qd
+        dst: sensor.qd
+        delay: 0
+      - src: sensor.q
+        dst: controller.q
+        delay: 0
+      - src: sensor.qd
+        dst: controller.qd
+        delay: 0
+      - src: wall.force
+        dst: controller.force
+        delay: 0
+      - src: wall.force
+        dst: plant.force
+        delay: 0
+      - src: controller.tau
+        dst: plant.tau
+        delay: 0
+      limits: []
     experiment: null
     export_ssp: null
 - run: real_robot_sensitivity/16
   command: vafts-sim engine=native log.reproducible=true scenario=real_robot scenario.name=real_robot_sensitivity
     outer_loop=none sim.duration=20.0 log.every=5 controller=smc plant.friction.scale=0
     controller.model.mismatch.size=0
-  config_sha256: 82b6c6027b5a35c39cdb23c397abf4f2464e602c10e5108ae5fe3f980d08f6a5
+  config_sha256: 2b1cfcbd703f6b7bf8beded24f1e6d17470e1a81fc9448d823101433c3272b42
   ignored:
-  - graph
   - link
   - device
   config:
@@ -3164,6 +4187,7 @@ jobs:
       ordering: gauss_seidel
       chunk: 2000
       compiled: true
+      ring: 16384
     sim:
       step: 0.001
       duration: 20.0
@@ -3175,15 +4199,78 @@ jobs:
       encoding: ros2
       reproducible: true
       progress_after: 3.0
+    graph:
+      name: robot
+      components:
+        plant:
+          kind: native
+          path: null
+          model: plant
+          link: null
+          step_multiple: 1
+          parameters_from: plant
+          parameters: {}
+        wall:
+          kind: native
+          path: null
+          model: wall
+          link: null
+          step_multiple: 1
+          parameters_from: wall
+          parameters: {}
+        controller:
+          kind: native
+          path: null
+          model: controller
+          link: null
+          step_multiple: 1
+          parameters_from: controller
+          parameters: {}
+        sensor:
+          kind: native
+          path: null
+          model: sensor
+          link: null
+          step_multiple: 1
+          parameters_from: sensor
+          parameters: {}
+      connections:
+      - src: plant.ee_position
+        dst: wall.ee_position
+        delay: 0
+      - src: plant.ee_velocity
+        dst: wall.ee_velocity
+        delay: 0
+      - src: plant.q
+        dst: sensor.q
+        delay: 0
+      - src: plant.qd
+        dst: sensor.qd
+        delay: 0
+      - src: sensor.q
+        dst: controller.q
+        delay: 0
+      - src: sensor.qd
+        dst: controller.qd
+        delay: 0
+      - src: wall.force
+        dst: controller.force
+        delay: 0
+      - src: wall.force
+        dst: plant.force
+        delay: 0
+      - src: controller.tau
+        dst: plant.tau
+        delay: 0
+      limits: []
     experiment: null
     export_ssp: null
 - run: real_robot_sensitivity/17
   command: vafts-sim engine=native log.reproducible=true scenario=real_robot scenario.name=real_robot_sensitivity
     outer_loop=none sim.duration=20.0 log.every=5 controller=smc plant.friction.scale=0
     controller.model.mismatch.size=0.1
-  config_sha256: 063ee7a4811ac4000d6f938f027e568e92a0ff63cf281cdfc157f41482db763a
+  config_sha256: 19c6b6f816f41dc7ce3a5ec0c49578f5740a87085f5539036a642c844a3b5599
   ignored:
-  - graph
   - link
   - device
   config:
@@ -3363,6 +4450,7 @@ jobs:
       ordering: gauss_seidel
       chunk: 2000
       compiled: true
+      ring: 16384
     sim:
       step: 0.001
       duration: 20.0
@@ -3374,15 +4462,78 @@ jobs:
       encoding: ros2
       reproducible: true
       progress_after: 3.0
+    graph:
+      name: robot
+      components:
+        plant:
+          kind: native
+          path: null
+          model: plant
+          link: null
+          step_multiple: 1
+          parameters_from: plant
+          parameters: {}
+        wall:
+          kind: native
+          path: null
+          model: wall
+          link: null
+          step_multiple: 1
+          parameters_from: wall
+          parameters: {}
+        controller:
+          kind: native
+          path: null
+          model: controller
+          link: null
+          step_multiple: 1
+          parameters_from: controller
+          parameters: {}
+        sensor:
+          kind: native
+          path: null
+          model: sensor
+          link: null
+          step_multiple: 1
+          parameters_from: sensor
+          parameters: {}
+      connections:
+      - src: plant.ee_position
+        dst: wall.ee_position
+        delay: 0
+      - src: plant.ee_velocity
+        dst: wall.ee_velocity
+        delay: 0
+      - src: plant.q
+        dst: sensor.q
+        delay: 0
+      - src: plant.qd
+        dst: sensor.qd
+        delay: 0
+      - src: sensor.q
+        dst: controller.q
+        delay: 0
+      - src: sensor.qd
+        dst: controller.qd
+        delay: 0
+      - src: wall.force
+        dst: controller.force
+        delay: 0
+      - src: wall.force
+        dst: plant.force
+        delay: 0
+      - src: controller.tau
+        dst: plant.tau
+        delay: 0
+      limits: []
     experiment: null
     export_ssp: null
 - run: real_robot_sensitivity/18
   command: vafts-sim engine=native log.reproducible=true scenario=real_robot scenario.name=real_robot_sensitivity
     outer_loop=none sim.duration=20.0 log.every=5 controller=smc plant.friction.scale=0
     controller.model.mismatch.size=0.2
-  config_sha256: 9a6e6e79b20ef858e0df0656cd3bd0a56c10d467cc21c487d385ffc4427aedb2
+  config_sha256: 71e727776cd380b0a7a8b1f5288872c430c585c5ab43474d565a853c7e702ce1
   ignored:
-  - graph
   - link
   - device
   config:
@@ -3562,6 +4713,7 @@ jobs:
       ordering: gauss_seidel
       chunk: 2000
       compiled: true
+      ring: 16384
     sim:
       step: 0.001
       duration: 20.0
@@ -3573,15 +4725,78 @@ jobs:
       encoding: ros2
       reproducible: true
       progress_after: 3.0
+    graph:
+      name: robot
+      components:
+        plant:
+          kind: native
+          path: null
+          model: plant
+          link: null
+          step_multiple: 1
+          parameters_from: plant
+          parameters: {}
+        wall:
+          kind: native
+          path: null
+          model: wall
+          link: null
+          step_multiple: 1
+          parameters_from: wall
+          parameters: {}
+        controller:
+          kind: native
+          path: null
+          model: controller
+          link: null
+          step_multiple: 1
+          parameters_from: controller
+          parameters: {}
+        sensor:
+          kind: native
+          path: null
+          model: sensor
+          link: null
+          step_multiple: 1
+          parameters_from: sensor
+          parameters: {}
+      connections:
+      - src: plant.ee_position
+        dst: wall.ee_position
+        delay: 0
+      - src: plant.ee_velocity
+        dst: wall.ee_velocity
+        delay: 0
+      - src: plant.q
+        dst: sensor.q
+        delay: 0
+      - src: plant.qd
+        dst: sensor.qd
+        delay: 0
+      - src: sensor.q
+        dst: controller.q
+        delay: 0
+      - src: sensor.qd
+        dst: controller.qd
+        delay: 0
+      - src: wall.force
+        dst: controller.force
+        delay: 0
+      - src: wall.force
+        dst: plant.force
+        delay: 0
+      - src: controller.tau
+        dst: plant.tau
+        delay: 0
+      limits: []
     experiment: null
     export_ssp: null
 - run: real_robot_sensitivity/19
   command: vafts-sim engine=native log.reproducible=true scenario=real_robot scenario.name=real_robot_sensitivity
     outer_loop=none sim.duration=20.0 log.every=5 controller=smc plant.friction.scale=0
     controller.model.mismatch.size=0.3
-  config_sha256: 4b765c5407362b4c06e4dec8eb1a3bac023be6d4eb071358cb37c0d31e021a82
+  config_sha256: b76baeef8da1c1d0a74a693611b572fc852205d64ab6e7e3844c8fae1092a566
   ignored:
-  - graph
   - link
   - device
   config:
@@ -3761,6 +4976,7 @@ jobs:
       ordering: gauss_seidel
       chunk: 2000
       compiled: true
+      ring: 16384
     sim:
       step: 0.001
       duration: 20.0
@@ -3772,15 +4988,78 @@ jobs:
       encoding: ros2
       reproducible: true
       progress_after: 3.0
+    graph:
+      name: robot
+      components:
+        plant:
+          kind: native
+          path: null
+          model: plant
+          link: null
+          step_multiple: 1
+          parameters_from: plant
+          parameters: {}
+        wall:
+          kind: native
+          path: null
+          model: wall
+          link: null
+          step_multiple: 1
+          parameters_from: wall
+          parameters: {}
+        controller:
+          kind: native
+          path: null
+          model: controller
+          link: null
+          step_multiple: 1
+          parameters_from: controller
+          parameters: {}
+        sensor:
+          kind: native
+          path: null
+          model: sensor
+          link: null
+          step_multiple: 1
+          parameters_from: sensor
+          parameters: {}
+      connections:
+      - src: plant.ee_position
+        dst: wall.ee_position
+        delay: 0
+      - src: plant.ee_velocity
+        dst: wall.ee_velocity
+        delay: 0
+      - src: plant.q
+        dst: sensor.q
+        delay: 0
+      - src: plant.qd
+        dst: sensor.qd
+        delay: 0
+      - src: sensor.q
+        dst: controller.q
+        delay: 0
+      - src: sensor.qd
+        dst: controller.qd
+        delay: 0
+      - src: wall.force
+        dst: controller.force
+        delay: 0
+      - src: wall.force
+        dst: plant.force
+        delay: 0
+      - src: controller.tau
+        dst: plant.tau
+        delay: 0
+      limits: []
     experiment: null
     export_ssp: null
 - run: real_robot_sensitivity/20
   command: vafts-sim engine=native log.reproducible=true scenario=real_robot scenario.name=real_robot_sensitivity
     outer_loop=none sim.duration=20.0 log.every=5 controller=smc plant.friction.scale=1
     controller.model.mismatch.size=0
-  config_sha256: 263ffe42eb02c31e93d81b846453d93effdaf9dab4b27db391222147b85714eb
+  config_sha256: a710e1badc8fc46284ebdc60fd12a1efd5eaa44e7060540b25d0acfe594701b6
   ignored:
-  - graph
   - link
   - device
   config:
@@ -3960,6 +5239,7 @@ jobs:
       ordering: gauss_seidel
       chunk: 2000
       compiled: true
+      ring: 16384
     sim:
       step: 0.001
       duration: 20.0
@@ -3971,15 +5251,78 @@ jobs:
       encoding: ros2
       reproducible: true
       progress_after: 3.0
+    graph:
+      name: robot
+      components:
+        plant:
+          kind: native
+          path: null
+          model: plant
+          link: null
+          step_multiple: 1
+          parameters_from: plant
+          parameters: {}
+        wall:
+          kind: native
+          path: null
+          model: wall
+          link: null
+          step_multiple: 1
+          parameters_from: wall
+          parameters: {}
+        controller:
+          kind: native
+          path: null
+          model: controller
+          link: null
+          step_multiple: 1
+          parameters_from: controller
+          parameters: {}
+        sensor:
+          kind: native
+          path: null
+          model: sensor
+          link: null
+          step_multiple: 1
+          parameters_from: sensor
+          parameters: {}
+      connections:
+      - src: plant.ee_position
+        dst: wall.ee_position
+        delay: 0
+      - src: plant.ee_velocity
+        dst: wall.ee_velocity
+        delay: 0
+      - src: plant.q
+        dst: sensor.q
+        delay: 0
+      - src: plant.qd
+        dst: sensor.qd
+        delay: 0
+      - src: sensor.q
+        dst: controller.q
+        delay: 0
+      - src: sensor.qd
+        dst: controller.qd
+        delay: 0
+      - src: wall.force
+        dst: controller.force
+        delay: 0
+      - src: wall.force
+        dst: plant.force
+        delay: 0
+      - src: controller.tau
+        dst: plant.tau
+        delay: 0
+      limits: []
     experiment: null
     export_ssp: null
 - run: real_robot_sensitivity/21
   command: vafts-sim engine=native log.reproducible=true scenario=real_robot scenario.name=real_robot_sensitivity
     outer_loop=none sim.duration=20.0 log.every=5 controller=smc plant.friction.scale=1
     controller.model.mismatch.size=0.1
-  config_sha256: 7e51ab4ef1ffa311aaec4505f1f3819c1f8bdda2adf090766ef5abb977f1ec53
+  config_sha256: 4897f84a1d269ae0fceaf741bbf590ac3fa1e1151d66637678d76f5a2eb8e458
   ignored:
-  - graph
   - link
   - device
   config:
@@ -4159,6 +5502,7 @@ jobs:
       ordering: gauss_seidel
       chunk: 2000
       compiled: true
+      ring: 16384
     sim:
       step: 0.001
       duration: 20.0
@@ -4170,15 +5514,78 @@ jobs:
       encoding: ros2
       reproducible: true
       progress_after: 3.0
+    graph:
+      name: robot
+      components:
+        plant:
+          kind: native
+          path: null
+          model: plant
+          link: null
+          step_multiple: 1
+          parameters_from: plant
+          parameters: {}
+        wall:
+          kind: native
+          path: null
+          model: wall
+          link: null
+          step_multiple: 1
+          parameters_from: wall
+          parameters: {}
+        controller:
+          kind: native
+          path: null
+          model: controller
+          link: null
+          step_multiple: 1
+          parameters_from: controller
+          parameters: {}
+        sensor:
+          kind: native
+          path: null
+          model: sensor
+          link: null
+          step_multiple: 1
+          parameters_from: sensor
+          parameters: {}
+      connections:
+      - src: plant.ee_position
+        dst: wall.ee_position
+        delay: 0
+      - src: plant.ee_velocity
+        dst: wall.ee_velocity
+        delay: 0
+      - src: plant.q
+        dst: sensor.q
+        delay: 0
+      - src: plant.qd
+        dst: sensor.qd
+        delay: 0
+      - src: sensor.q
+        dst: controller.q
+        delay: 0
+      - src: sensor.qd
+        dst: controller.qd
+        delay: 0
+      - src: wall.force
+        dst: controller.force
+        delay: 0
+      - src: wall.force
+        dst: plant.force
+        delay: 0
+      - src: controller.tau
+        dst: plant.tau
+        delay: 0
+      limits: []
     experiment: null
     export_ssp: null
 - run: real_robot_sensitivity/22
   command: vafts-sim engine=native log.reproducible=true scenario=real_robot scenario.name=real_robot_sensitivity
     outer_loop=none sim.duration=20.0 log.every=5 controller=smc plant.friction.scale=1
     controller.model.mismatch.size=0.2
-  config_sha256: c65aad030ed222c2c1dd3378bc539efbfdc86667b8e0891fb21691b6f2840a4f
+  config_sha256: a2628088734c89fdd61ea22751646995442ce0e9fa9ebb2209d06efb7fcb45ed
   ignored:
-  - graph
   - link
   - device
   config:
@@ -4358,6 +5765,7 @@ jobs:
       ordering: gauss_seidel
       chunk: 2000
       compiled: true
+      ring: 16384
     sim:
       step: 0.001
       duration: 20.0
@@ -4369,15 +5777,78 @@ jobs:
       encoding: ros2
       reproducible: true
       progress_after: 3.0
+    graph:
+      name: robot
+      components:
+        plant:
+          kind: native
+          path: null
+          model: plant
+          link: null
+          step_multiple: 1
+          parameters_from: plant
+          parameters: {}
+        wall:
+          kind: native
+          path: null
+          model: wall
+          link: null
+          step_multiple: 1
+          parameters_from: wall
+          parameters: {}
+        controller:
+          kind: native
+          path: null
+          model: controller
+          link: null
+          step_multiple: 1
+          parameters_from: controller
+          parameters: {}
+        sensor:
+          kind: native
+          path: null
+          model: sensor
+          link: null
+          step_multiple: 1
+          parameters_from: sensor
+          parameters: {}
+      connections:
+      - src: plant.ee_position
+        dst: wall.ee_position
+        delay: 0
+      - src: plant.ee_velocity
+        dst: wall.ee_velocity
+        delay: 0
+      - src: plant.q
+        dst: sensor.q
+        delay: 0
+      - src: plant.qd
+        dst: sensor.qd
+        delay: 0
+      - src: sensor.q
+        dst: controller.q
+        delay: 0
+      - src: sensor.qd
+        dst: controller.qd
+        delay: 0
+      - src: wall.force
+        dst: controller.force
+        delay: 0
+      - src: wall.force
+        dst: plant.force
+        delay: 0
+      - src: controller.tau
+        dst: plant.tau
+        delay: 0
+      limits: []
     experiment: null
     export_ssp: null
 - run: real_robot_sensitivity/23
   command: vafts-sim engine=native log.reproducible=true scenario=real_robot scenario.name=real_robot_sensitivity
     outer_loop=none sim.duration=20.0 log.every=5 controller=smc plant.friction.scale=1
     controller.model.mismatch.size=0.3
-  config_sha256: f20f9a6a4b931968ecb488bd70832159ce966f546fd9a27e005a5764038ff66a
+  config_sha256: 721bdf8b4efc2d741178916f32fa325781d4e6e6340a4cdd808c7b4354741902
   ignored:
-  - graph
   - link
   - device
   config:
@@ -4557,6 +6028,7 @@ jobs:
       ordering: gauss_seidel
       chunk: 2000
       compiled: true
+      ring: 16384
     sim:
       step: 0.001
       duration: 20.0
@@ -4568,15 +6040,78 @@ jobs:
       encoding: ros2
       reproducible: true
       progress_after: 3.0
+    graph:
+      name: robot
+      components:
+        plant:
+          kind: native
+          path: null
+          model: plant
+          link: null
+          step_multiple: 1
+          parameters_from: plant
+          parameters: {}
+        wall:
+          kind: native
+          path: null
+          model: wall
+          link: null
+          step_multiple: 1
+          parameters_from: wall
+          parameters: {}
+        controller:
+          kind: native
+          path: null
+          model: controller
+          link: null
+          step_multiple: 1
+          parameters_from: controller
+          parameters: {}
+        sensor:
+          kind: native
+          path: null
+          model: sensor
+          link: null
+          step_multiple: 1
+          parameters_from: sensor
+          parameters: {}
+      connections:
+      - src: plant.ee_position
+        dst: wall.ee_position
+        delay: 0
+      - src: plant.ee_velocity
+        dst: wall.ee_velocity
+        delay: 0
+      - src: plant.q
+        dst: sensor.q
+        delay: 0
+      - src: plant.qd
+        dst: sensor.qd
+        delay: 0
+      - src: sensor.q
+        dst: controller.q
+        delay: 0
+      - src: sensor.qd
+        dst: controller.qd
+        delay: 0
+      - src: wall.force
+        dst: controller.force
+        delay: 0
+      - src: wall.force
+        dst: plant.force
+        delay: 0
+      - src: controller.tau
+        dst: plant.tau
+        delay: 0
+      limits: []
     experiment: null
     export_ssp: null
 - run: real_robot_sensitivity/24
   command: vafts-sim engine=native log.reproducible=true scenario=real_robot scenario.name=real_robot_sensitivity
     outer_loop=none sim.duration=20.0 log.every=5 controller=smc plant.friction.scale=2
     controller.model.mismatch.size=0
-  config_sha256: 9f6d9db778309867830f8219a985690d8a571c867c5ce63bd4792cd9249171e2
+  config_sha256: 38f79683ea8e5b162d2045676ecc29c964143d881d4a2dd33690d5b4566facb2
   ignored:
-  - graph
   - link
   - device
   config:
@@ -4756,6 +6291,7 @@ jobs:
       ordering: gauss_seidel
       chunk: 2000
       compiled: true
+      ring: 16384
     sim:
       step: 0.001
       duration: 20.0
@@ -4767,15 +6303,78 @@ jobs:
       encoding: ros2
       reproducible: true
       progress_after: 3.0
+    graph:
+      name: robot
+      components:
+        plant:
+          kind: native
+          path: null
+          model: plant
+          link: null
+          step_multiple: 1
+          parameters_from: plant
+          parameters: {}
+        wall:
+          kind: native
+          path: null
+          model: wall
+          link: null
+          step_multiple: 1
+          parameters_from: wall
+          parameters: {}
+        controller:
+          kind: native
+          path: null
+          model: controller
+          link: null
+          step_multiple: 1
+          parameters_from: controller
+          parameters: {}
+        sensor:
+          kind: native
+          path: null
+          model: sensor
+          link: null
+          step_multiple: 1
+          parameters_from: sensor
+          parameters: {}
+      connections:
+      - src: plant.ee_position
+        dst: wall.ee_position
+        delay: 0
+      - src: plant.ee_velocity
+        dst: wall.ee_velocity
+        delay: 0
+      - src: plant.q
+        dst: sensor.q
+        delay: 0
+      - src: plant.qd
+        dst: sensor.qd
+        delay: 0
+      - src: sensor.q
+        dst: controller.q
+        delay: 0
+      - src: sensor.qd
+        dst: controller.qd
+        delay: 0
+      - src: wall.force
+        dst: controller.force
+        delay: 0
+      - src: wall.force
+        dst: plant.force
+        delay: 0
+      - src: controller.tau
+        dst: plant.tau
+        delay: 0
+      limits: []
     experiment: null
     export_ssp: null
 - run: real_robot_sensitivity/25
   command: vafts-sim engine=native log.reproducible=true scenario=real_robot scenario.name=real_robot_sensitivity
     outer_loop=none sim.duration=20.0 log.every=5 controller=smc plant.friction.scale=2
     controller.model.mismatch.size=0.1
-  config_sha256: 72b0d585b3ab5b376459de06705a19852ca191abe3e9242b2491fb73e20256b2
+  config_sha256: 8c30487eb6136d9be823ace6d9ee4d8681d39410e90de53797a8b5378bf25a65
   ignored:
-  - graph
   - link
   - device
   config:
@@ -4955,6 +6554,7 @@ jobs:
       ordering: gauss_seidel
       chunk: 2000
       compiled: true
+      ring: 16384
     sim:
       step: 0.001
       duration: 20.0
@@ -4966,15 +6566,78 @@ jobs:
       encoding: ros2
       reproducible: true
       progress_after: 3.0
+    graph:
+      name: robot
+      components:
+        plant:
+          kind: native
+          path: null
+          model: plant
+          link: null
+          step_multiple: 1
+          parameters_from: plant
+          parameters: {}
+        wall:
+          kind: native
+          path: null
+          model: wall
+          link: null
+          step_multiple: 1
+          parameters_from: wall
+          parameters: {}
+        controller:
+          kind: native
+          path: null
+          model: controller
+          link: null
+          step_multiple: 1
+          parameters_from: controller
+          parameters: {}
+        sensor:
+          kind: native
+          path: null
+          model: sensor
+          link: null
+          step_multiple: 1
+          parameters_from: sensor
+          parameters: {}
+      connections:
+      - src: plant.ee_position
+        dst: wall.ee_position
+        delay: 0
+      - src: plant.ee_velocity
+        dst: wall.ee_velocity
+        delay: 0
+      - src: plant.q
+        dst: sensor.q
+        delay: 0
+      - src: plant.qd
+        dst: sensor.qd
+        delay: 0
+      - src: sensor.q
+        dst: controller.q
+        delay: 0
+      - src: sensor.qd
+        dst: controller.qd
+        delay: 0
+      - src: wall.force
+        dst: controller.force
+        delay: 0
+      - src: wall.force
+        dst: plant.force
+        delay: 0
+      - src: controller.tau
+        dst: plant.tau
+        delay: 0
+      limits: []
     experiment: null
     export_ssp: null
 - run: real_robot_sensitivity/26
   command: vafts-sim engine=native log.reproducible=true scenario=real_robot scenario.name=real_robot_sensitivity
     outer_loop=none sim.duration=20.0 log.every=5 controller=smc plant.friction.scale=2
     controller.model.mismatch.size=0.2
-  config_sha256: bdc2a327297db425c443954fd72102a4571b25d1367166b1e759176a7dfb9b2f
+  config_sha256: 5cbcba0bb457268da2036ef9efae78f4aaa771d44452df048513f31e4e41a0bb
   ignored:
-  - graph
   - link
   - device
   config:
@@ -5154,6 +6817,7 @@ jobs:
       ordering: gauss_seidel
       chunk: 2000
       compiled: true
+      ring: 16384
     sim:
       step: 0.001
       duration: 20.0
@@ -5165,15 +6829,78 @@ jobs:
       encoding: ros2
       reproducible: true
       progress_after: 3.0
+    graph:
+      name: robot
+      components:
+        plant:
+          kind: native
+          path: null
+          model: plant
+          link: null
+          step_multiple: 1
+          parameters_from: plant
+          parameters: {}
+        wall:
+          kind: native
+          path: null
+          model: wall
+          link: null
+          step_multiple: 1
+          parameters_from: wall
+          parameters: {}
+        controller:
+          kind: native
+          path: null
+          model: controller
+          link: null
+          step_multiple: 1
+          parameters_from: controller
+          parameters: {}
+        sensor:
+          kind: native
+          path: null
+          model: sensor
+          link: null
+          step_multiple: 1
+          parameters_from: sensor
+          parameters: {}
+      connections:
+      - src: plant.ee_position
+        dst: wall.ee_position
+        delay: 0
+      - src: plant.ee_velocity
+        dst: wall.ee_velocity
+        delay: 0
+      - src: plant.q
+        dst: sensor.q
+        delay: 0
+      - src: plant.qd
+        dst: sensor.qd
+        delay: 0
+      - src: sensor.q
+        dst: controller.q
+        delay: 0
+      - src: sensor.qd
+        dst: controller.qd
+        delay: 0
+      - src: wall.force
+        dst: controller.force
+        delay: 0
+      - src: wall.force
+        dst: plant.force
+        delay: 0
+      - src: controller.tau
+        dst: plant.tau
+        delay: 0
+      limits: []
     experiment: null
     export_ssp: null
 - run: real_robot_sensitivity/27
   command: vafts-sim engine=native log.reproducible=true scenario=real_robot scenario.name=real_robot_sensitivity
     outer_loop=none sim.duration=20.0 log.every=5 controller=smc plant.friction.scale=2
     controller.model.mismatch.size=0.3
-  config_sha256: f629f3c7c40072e81c3457ac799ef2216e24fc6be76ede88b3a07a4b31e925b3
+  config_sha256: 97aed04f72e720f7f8f4ee82eecccc8dff6fdf136a1b2241e5b6fd326176861d
   ignored:
-  - graph
   - link
   - device
   config:
@@ -5353,6 +7080,7 @@ jobs:
       ordering: gauss_seidel
       chunk: 2000
       compiled: true
+      ring: 16384
     sim:
       step: 0.001
       duration: 20.0
@@ -5364,15 +7092,78 @@ jobs:
       encoding: ros2
       reproducible: true
       progress_after: 3.0
+    graph:
+      name: robot
+      components:
+        plant:
+          kind: native
+          path: null
+          model: plant
+          link: null
+          step_multiple: 1
+          parameters_from: plant
+          parameters: {}
+        wall:
+          kind: native
+          path: null
+          model: wall
+          link: null
+          step_multiple: 1
+          parameters_from: wall
+          parameters: {}
+        controller:
+          kind: native
+          path: null
+          model: controller
+          link: null
+          step_multiple: 1
+          parameters_from: controller
+          parameters: {}
+        sensor:
+          kind: native
+          path: null
+          model: sensor
+          link: null
+          step_multiple: 1
+          parameters_from: sensor
+          parameters: {}
+      connections:
+      - src: plant.ee_position
+        dst: wall.ee_position
+        delay: 0
+      - src: plant.ee_velocity
+        dst: wall.ee_velocity
+        delay: 0
+      - src: plant.q
+        dst: sensor.q
+        delay: 0
+      - src: plant.qd
+        dst: sensor.qd
+        delay: 0
+      - src: sensor.q
+        dst: controller.q
+        delay: 0
+      - src: sensor.qd
+        dst: controller.qd
+        delay: 0
+      - src: wall.force
+        dst: controller.force
+        delay: 0
+      - src: wall.force
+        dst: plant.force
+        delay: 0
+      - src: controller.tau
+        dst: plant.tau
+        delay: 0
+      limits: []
     experiment: null
     export_ssp: null
 - run: real_robot_sensitivity/28
   command: vafts-sim engine=native log.reproducible=true scenario=real_robot scenario.name=real_robot_sensitivity
     outer_loop=none sim.duration=20.0 log.every=5 controller=smc plant.friction.scale=4
     controller.model.mismatch.size=0
-  config_sha256: f5e071ed565b3ca0bd389dfd0b467962a1349b26de8f18ac84ece64a6819e84d
+  config_sha256: 0e71a9ea14e0091e6a6f96729c6710314d84192b456e21085ca8393fef82b4e9
   ignored:
-  - graph
   - link
   - device
   config:
@@ -5552,6 +7343,7 @@ jobs:
       ordering: gauss_seidel
       chunk: 2000
       compiled: true
+      ring: 16384
     sim:
       step: 0.001
       duration: 20.0
@@ -5563,15 +7355,78 @@ jobs:
       encoding: ros2
       reproducible: true
       progress_after: 3.0
+    graph:
+      name: robot
+      components:
+        plant:
+          kind: native
+          path: null
+          model: plant
+          link: null
+          step_multiple: 1
+          parameters_from: plant
+          parameters: {}
+        wall:
+          kind: native
+          path: null
+          model: wall
+          link: null
+          step_multiple: 1
+          parameters_from: wall
+          parameters: {}
+        controller:
+          kind: native
+          path: null
+          model: controller
+          link: null
+          step_multiple: 1
+          parameters_from: controller
+          parameters: {}
+        sensor:
+          kind: native
+          path: null
+          model: sensor
+          link: null
+          step_multiple: 1
+          parameters_from: sensor
+          parameters: {}
+      connections:
+      - src: plant.ee_position
+        dst: wall.ee_position
+        delay: 0
+      - src: plant.ee_velocity
+        dst: wall.ee_velocity
+        delay: 0
+      - src: plant.q
+        dst: sensor.q
+        delay: 0
+      - src: plant.qd
+        dst: sensor.qd
+        delay: 0
+      - src: sensor.q
+        dst: controller.q
+        delay: 0
+      - src: sensor.qd
+        dst: controller.qd
+        delay: 0
+      - src: wall.force
+        dst: controller.force
+        delay: 0
+      - src: wall.force
+        dst: plant.force
+        delay: 0
+      - src: controller.tau
+        dst: plant.tau
+        delay: 0
+      limits: []
     experiment: null
     export_ssp: null
 - run: real_robot_sensitivity/29
   command: vafts-sim engine=native log.reproducible=true scenario=real_robot scenario.name=real_robot_sensitivity
     outer_loop=none sim.duration=20.0 log.every=5 controller=smc plant.friction.scale=4
     controller.model.mismatch.size=0.1
-  config_sha256: 9faf73abc74182e34fa0d5e7deb2b9d0803b812c45cd4cb18e6af0cf8b491d3b
+  config_sha256: a3c7993ff0a9a1ed694a4a99ed43616f11683a5e47b3e13bae5bb596ce531561
   ignored:
-  - graph
   - link
   - device
   config:
@@ -5751,6 +7606,7 @@ jobs:
       ordering: gauss_seidel
       chunk: 2000
       compiled: true
+      ring: 16384
     sim:
       step: 0.001
       duration: 20.0
@@ -5762,15 +7618,78 @@ jobs:
       encoding: ros2
       reproducible: true
       progress_after: 3.0
+    graph:
+      name: robot
+      components:
+        plant:
+          kind: native
+          path: null
+          model: plant
+          link: null
+          step_multiple: 1
+          parameters_from: plant
+          parameters: {}
+        wall:
+          kind: native
+          path: null
+          model: wall
+          link: null
+          step_multiple: 1
+          parameters_from: wall
+          parameters: {}
+        controller:
+          kind: native
+          path: null
+          model: controller
+          link: null
+          step_multiple: 1
+          parameters_from: controller
+          parameters: {}
+        sensor:
+          kind: native
+          path: null
+          model: sensor
+          link: null
+          step_multiple: 1
+          parameters_from: sensor
+          parameters: {}
+      connections:
+      - src: plant.ee_position
+        dst: wall.ee_position
+        delay: 0
+      - src: plant.ee_velocity
+        dst: wall.ee_velocity
+        delay: 0
+      - src: plant.q
+        dst: sensor.q
+        delay: 0
+      - src: plant.qd
+        dst: sensor.qd
+        delay: 0
+      - src: sensor.q
+        dst: controller.q
+        delay: 0
+      - src: sensor.qd
+        dst: controller.qd
+        delay: 0
+      - src: wall.force
+        dst: controller.force
+        delay: 0
+      - src: wall.force
+        dst: plant.force
+        delay: 0
+      - src: controller.tau
+        dst: plant.tau
+        delay: 0
+      limits: []
     experiment: null
     export_ssp: null
 - run: real_robot_sensitivity/30
   command: vafts-sim engine=native log.reproducible=true scenario=real_robot scenario.name=real_robot_sensitivity
     outer_loop=none sim.duration=20.0 log.every=5 controller=smc plant.friction.scale=4
     controller.model.mismatch.size=0.2
-  config_sha256: ec49d746483c58eb76243685cfea32c994501bb1e10c3841a1ca50df85ef2119
+  config_sha256: 590c30d0cf38ce320c35aae92d05f4cdee78808ccd0d8d8facd817bc42232dec
   ignored:
-  - graph
   - link
   - device
   config:
@@ -5950,6 +7869,7 @@ jobs:
       ordering: gauss_seidel
       chunk: 2000
       compiled: true
+      ring: 16384
     sim:
       step: 0.001
       duration: 20.0
@@ -5961,15 +7881,78 @@ jobs:
       encoding: ros2
       reproducible: true
       progress_after: 3.0
+    graph:
+      name: robot
+      components:
+        plant:
+          kind: native
+          path: null
+          model: plant
+          link: null
+          step_multiple: 1
+          parameters_from: plant
+          parameters: {}
+        wall:
+          kind: native
+          path: null
+          model: wall
+          link: null
+          step_multiple: 1
+          parameters_from: wall
+          parameters: {}
+        controller:
+          kind: native
+          path: null
+          model: controller
+          link: null
+          step_multiple: 1
+          parameters_from: controller
+          parameters: {}
+        sensor:
+          kind: native
+          path: null
+          model: sensor
+          link: null
+          step_multiple: 1
+          parameters_from: sensor
+          parameters: {}
+      connections:
+      - src: plant.ee_position
+        dst: wall.ee_position
+        delay: 0
+      - src: plant.ee_velocity
+        dst: wall.ee_velocity
+        delay: 0
+      - src: plant.q
+        dst: sensor.q
+        delay: 0
+      - src: plant.qd
+        dst: sensor.qd
+        delay: 0
+      - src: sensor.q
+        dst: controller.q
+        delay: 0
+      - src: sensor.qd
+        dst: controller.qd
+        delay: 0
+      - src: wall.force
+        dst: controller.force
+        delay: 0
+      - src: wall.force
+        dst: plant.force
+        delay: 0
+      - src: controller.tau
+        dst: plant.tau
+        delay: 0
+      limits: []
     experiment: null
     export_ssp: null
 - run: real_robot_sensitivity/31
   command: vafts-sim engine=native log.reproducible=true scenario=real_robot scenario.name=real_robot_sensitivity
     outer_loop=none sim.duration=20.0 log.every=5 controller=smc plant.friction.scale=4
     controller.model.mismatch.size=0.3
-  config_sha256: b975a19f7a670daded18340d19bb8e077b736db516e70eded1ab15fcb7460c8a
+  config_sha256: 6220085ba42440657be280e09c9af8925ca0b8faf40a7eb2da6a535e3ce6a7d0
   ignored:
-  - graph
   - link
   - device
   config:
@@ -6149,6 +8132,7 @@ jobs:
       ordering: gauss_seidel
       chunk: 2000
       compiled: true
+      ring: 16384
     sim:
       step: 0.001
       duration: 20.0
@@ -6160,5 +8144,69 @@ jobs:
       encoding: ros2
       reproducible: true
       progress_after: 3.0
+    graph:
+      name: robot
+      components:
+        plant:
+          kind: native
+          path: null
+          model: plant
+          link: null
+          step_multiple: 1
+          parameters_from: plant
+          parameters: {}
+        wall:
+          kind: native
+          path: null
+          model: wall
+          link: null
+          step_multiple: 1
+          parameters_from: wall
+          parameters: {}
+        controller:
+          kind: native
+          path: null
+          model: controller
+          link: null
+          step_multiple: 1
+          parameters_from: controller
+          parameters: {}
+        sensor:
+          kind: native
+          path: null
+          model: sensor
+          link: null
+          step_multiple: 1
+          parameters_from: sensor
+          parameters: {}
+      connections:
+      - src: plant.ee_position
+        dst: wall.ee_position
+        delay: 0
+      - src: plant.ee_velocity
+        dst: wall.ee_velocity
+        delay: 0
+      - src: plant.q
+        dst: sensor.q
+        delay: 0
+      - src: plant.qd
+        dst: sensor.qd
+        delay: 0
+      - src: sensor.q
+        dst: controller.q
+        delay: 0
+      - src: sensor.qd
+        dst: controller.qd
+        delay: 0
+      - src: wall.force
+        dst: controller.force
+        delay: 0
+      - src: wall.force
+        dst: plant.force
+        delay: 0
+      - src: controller.tau
+        dst: plant.tau
+        delay: 0
+      limits: []
     experiment: null
     export_ssp: null

@@ -3,9 +3,8 @@
 run: real_robot_smc
 command: vafts-sim engine=native log.reproducible=true scenario=real_robot controller=smc
   outer_loop=none sim.duration=20.0
-config_sha256: df71b9dfa338d576a1507fed8eb06d910fea39dbca569a63d6cb8f9f29de6584
+config_sha256: 45f18e5b9d17b19bf779f69c2ce93cd9335f4dcf47b0171749584a05588f627e
 ignored:
-- graph
 - link
 - device
 config:
@@ -185,6 +184,7 @@ config:
     ordering: gauss_seidel
     chunk: 2000
     compiled: true
+    ring: 16384
   sim:
     step: 0.001
     duration: 20.0
@@ -196,5 +196,69 @@ config:
     encoding: ros2
     reproducible: true
     progress_after: 3.0
+  graph:
+    name: robot
+    components:
+      plant:
+        kind: native
+        path: null
+        model: plant
+        link: null
+        step_multiple: 1
+        parameters_from: plant
+        parameters: {}
+      wall:
+        kind: native
+        path: null
+        model: wall
+        link: null
+        step_multiple: 1
+        parameters_from: wall
+        parameters: {}
+      controller:
+        kind: native
+        path: null
+        model: controller
+        link: null
+        step_multiple: 1
+        parameters_from: controller
+        parameters: {}
+      sensor:
+        kind: native
+        path: null
+        model: sensor
+        link: null
+        step_multiple: 1
+        parameters_from: sensor
+        parameters: {}
+    connections:
+    - src: plant.ee_position
+      dst: wall.ee_position
+      delay: 0
+    - src: plant.ee_velocity
+      dst: wall.ee_velocity
+      delay: 0
+    - src: plant.q
+      dst: sensor.q
+      delay: 0
+    - src: plant.qd
+      dst: sensor.qd
+      delay: 0
+    - src: sensor.q
+      dst: controller.q
+      delay: 0
+    - src: sensor.qd
+      dst: controller.qd
+      delay: 0
+    - src: wall.force
+      dst: controller.force
+      delay: 0
+    - src: wall.force
+      dst: plant.force
+      delay: 0
+    - src: controller.tau
+      dst: plant.tau
+      delay: 0
+    limits: []
   experiment: null
   export_ssp: null

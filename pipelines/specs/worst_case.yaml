@@ -3,10 +3,9 @@
 run: worst_case
 command: vafts-sim engine=native log.reproducible=true experiment=worst_case hydra.sweeper.n_trials=32
   sim.step=2.0e-05
-config_sha256: 3078ef29d26e2e0a0a5998e6acdc99f13754f37e841fd4f010be93aa4bda6b47
+config_sha256: 7011f3f5cd3b547419f9f8cbf6f6a53f03a1bfb968c15a3b1a2f4d7c92f923ee
 ignored:
 - controller.smc
-- graph
 - link
 - device
 config:
@@ -172,6 +171,7 @@ config:
     ordering: gauss_seidel
     chunk: 2000
     compiled: true
+    ring: 16384
   sim:
     step: 2.0e-05
     duration: 10.0
@@ -183,6 +183,56 @@ config:
     encoding: ros2
     reproducible: true
     progress_after: 3.0
+  graph:
+    name: paper_native
+    components:
+      plant:
+        kind: native
+        path: null
+        model: plant
+        link: null
+        step_multiple: 1
+        parameters_from: plant
+        parameters: {}
+      wall:
+        kind: native
+        path: null
+        model: wall
+        link: null
+        step_multiple: 1
+        parameters_from: wall
+        parameters: {}
+      controller:
+        kind: native
+        path: null
+        model: controller
+        link: null
+        step_multiple: 1
+        parameters_from: controller
+        parameters: {}
+    connections:
+    - src: plant.ee_position
+      dst: wall.ee_position
+      delay: 0
+    - src: plant.ee_velocity
+      dst: wall.ee_velocity
+      delay: 0
+    - src: plant.q
+      dst: controller.q
+      delay: 0
+    - src: plant.qd
+      dst: controller.qd
+      delay: 0
+    - src: wall.force
+      dst: controller.force
+      delay: 0
+    - src: wall.force
+      dst: plant.force
+      delay: 0
+    - src: controller.tau
+      dst: plant.tau
+      delay: 0
+    limits: []
   experiment:
     name: worst_case
     samples: 256
@@ -213,7 +263,7 @@ config:
     after_t_max: 1.0
     halvings: 3
     batch: 16
-    chunk: 500
+    chunk: 5000
     workers: 1
     shards: 1
     shard: 0
