@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import shutil
+import signal
 import subprocess
 import zipfile
 from pathlib import Path
@@ -16,6 +17,14 @@ from vafts_cosim.config.compose import load_config
 from vafts_cosim.models.omni import coriolis_matrix, gravity, mass_matrix
 
 DATA = Path(__file__).parent / "data"
+
+
+def pytest_configure(config: pytest.Config) -> None:
+    """Give SIGINT back to Python when the suite was started with it ignored (a background job of a
+    non-interactive shell): the interrupt tests send it to this process and to the runs it starts,
+    which would inherit the ignore, and they test what a terminal's Ctrl-C does."""
+    if signal.getsignal(signal.SIGINT) is signal.SIG_IGN:
+        signal.signal(signal.SIGINT, signal.default_int_handler)
 
 
 def build_gain_fmu(out: Path, variant: str = "") -> Path:
