@@ -47,7 +47,7 @@ from vafts_cosim.engine import make_engine
 from vafts_cosim.fmu.build import build_fmus
 from vafts_cosim.fmu.systems import write_container
 from vafts_cosim.master.graph import graph_spec
-from vafts_cosim.master.native import advance, output_update, with_fixed
+from vafts_cosim.master.native import NativeBlock, advance, output_update, with_fixed
 from vafts_cosim.master.schedule import lower
 from vafts_cosim.native.fused import compose
 
@@ -185,8 +185,8 @@ def core_operations() -> dict[str, int]:
     or ``advance``, with the run's fixed entries), as vafts_cosim/master/core.py picks them."""
     out = {}
     for b in graph_spec(load_config([*BASE, "engine=master", "graph=paper_native"])).blocks:
-        spec = b.spec
-        fixed = spec.fixed_entries(np.array([float(b.parameters[n]) for n in spec.parameter_names]))
+        native = NativeBlock(b)  # its parameters and the entries the run fixes
+        spec, fixed = native.spec, native.fixed
         for name, f in (("output_update", output_update(spec)), ("advance", advance(spec))):
             if f is not None:
                 out[f"{b.name} {name}"] = work(operations(with_fixed(f, spec, fixed) if fixed else f))

@@ -94,6 +94,10 @@ class Layout:
     def symbol(self, name: str) -> ca.SX:
         return ca.SX.sym(name, self.size)
 
+    def __add__(self, other: Layout) -> Layout:
+        """This layout's fields, then ``other``'s (a block's inputs by group; its p: parameters, then settings)."""
+        return Layout(self.fields + other.fields)
+
     def prefixed(self, prefix: str) -> tuple[Field, ...]:
         """The fields renamed ``prefix + name``, for embedding this layout in a larger one."""
         return tuple(Field(prefix + f.name, f.size, f.unit, f.description) for f in self.fields)

@@ -6,7 +6,7 @@ from collections.abc import Mapping
 
 import casadi as ca
 
-from vafts_cosim.blocks.spec import BlockSpec, block_function
+from vafts_cosim.blocks.spec import BlockSpec, block_function, signature
 from vafts_cosim.controllers.admittance import OUTER_LOOPS
 from vafts_cosim.controllers.controller import (
     ADAPTATIONS,
@@ -47,9 +47,7 @@ def controller_block() -> BlockSpec:
     The output at t uses T of the previous period (``sample_time`` before the first step), so it
     depends only on what is known at t; ``update`` commits z and records T = h.
     """
-    t, h = ca.SX.sym("t"), ca.SX.sym("h")
-    x, u = CTRL_BLOCK_STATE.symbol("x"), Layout(CTRL_INPUT.fields + CTRL_REFERENCE.fields).symbol("u")
-    p = Layout(CTRL_PARAMS.fields + CTRL_SETTINGS.fields).symbol("p")
+    t, h, x, u, p = signature(CTRL_BLOCK_STATE, CTRL_INPUT + CTRL_REFERENCE, CTRL_PARAMS + CTRL_SETTINGS)
     z, period = x[: CTRL_STATE.size], x[CTRL_STATE.size]
     meas, ref = u[: CTRL_INPUT.size], u[CTRL_INPUT.size :]
     y, z_next = controller_expressions(t, period, z, meas, ref, p[: CTRL_PARAMS.size])

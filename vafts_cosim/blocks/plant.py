@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import casadi as ca
 
-from vafts_cosim.blocks.spec import BlockSpec, Invariant, block_function
+from vafts_cosim.blocks.spec import BlockSpec, Invariant, block_function, signature
 from vafts_cosim.layout import Field, Layout
 from vafts_cosim.models.omni import (
     PLANT_INPUT,
@@ -30,9 +30,7 @@ PLANT_SETTINGS = Layout(
 
 def plant_block() -> BlockSpec:
     """(1)-(2) with the Omni model (49)-(52): RK4 sub-steps with u held, outputs from the state only."""
-    t, h = ca.SX.sym("t"), ca.SX.sym("h")
-    x, u = PLANT_STATE.symbol("x"), PLANT_INPUT.symbol("u")
-    p = Layout(PLANT_PARAMS.fields + PLANT_SETTINGS.fields).symbol("p")
+    t, h, x, u, p = signature(PLANT_STATE, PLANT_INPUT, PLANT_PARAMS + PLANT_SETTINGS)
     model, settings = p[: PLANT_PARAMS.size], PLANT_SETTINGS.split(p[PLANT_PARAMS.size :])
     k = PLANT_PARAMS.split(model)["k"]
     args = [("t", t), ("h", h), ("x", x), ("u", u), ("p", p)]

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import casadi as ca
 
-from vafts_cosim.blocks.spec import BlockSpec, block_function
+from vafts_cosim.blocks.spec import BlockSpec, block_function, signature
 from vafts_cosim.layout import Field, Layout
 from vafts_cosim.models.sensor import SENSOR_INPUT, SENSOR_OUTPUT, SENSOR_PARAMS, SENSOR_STATE, sensor_functions
 
@@ -28,9 +28,7 @@ SENSOR_BLOCK_STATE = Layout((*SENSOR_STATE.fields, Field("period", 1, "s", "leng
 def sensor_block() -> BlockSpec:
     """One servo tick of encoder quantization, velocity estimation and delay (vafts_cosim.models.sensor)."""
     f = sensor_functions()
-    t, h = ca.SX.sym("t"), ca.SX.sym("h")
-    x, u = SENSOR_BLOCK_STATE.symbol("x"), SENSOR_INPUT.symbol("u")
-    p = Layout(SENSOR_PARAMS.fields + SENSOR_SETTINGS.fields).symbol("p")
+    t, h, x, u, p = signature(SENSOR_BLOCK_STATE, SENSOR_INPUT, SENSOR_PARAMS + SENSOR_SETTINGS)
     z, period = x[: SENSOR_STATE.size], x[SENSOR_STATE.size]
     model, settings = p[: SENSOR_PARAMS.size], SENSOR_SETTINGS.split(p[SENSOR_PARAMS.size :])
     x0 = ca.vertcat(f["initial"](settings["q0"], settings["qd0"], model), settings["sample_time"])

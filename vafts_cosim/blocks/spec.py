@@ -115,7 +115,11 @@ class BlockSpec:
     @cached_property
     def parameter_vector(self) -> Layout:
         """``p`` of the functions: parameters, then settings."""
-        return Layout(self.parameters.fields + self.settings.fields)
+        return self.parameters + self.settings
+
+    def symbols(self) -> tuple[ca.SX, ca.SX, ca.SX, ca.SX, ca.SX]:
+        """t, h, x, u, p of the block's functions (:func:`signature`)."""
+        return signature(self.state, self.inputs, self.parameter_vector)
 
     @property
     def stateless(self) -> bool:
@@ -136,8 +140,7 @@ class BlockSpec:
     @cached_property
     def feedthrough(self) -> dict[str, frozenset[str]]:
         """Output name -> the inputs it depends on at the same instant (structural, from the Jacobian sparsity)."""
-        t = ca.SX.sym("t")
-        x, u, p = self.state.symbol("x"), self.inputs.symbol("u"), self.parameter_vector.symbol("p")
+        t, _, x, u, p = self.symbols()
         sp = ca.jacobian(self.output(t, x, u, p), u).sparsity()
         deps: dict[str, set[str]] = {o: set() for o in self.output_names}
         for r, c in zip(sp.row(), sp.get_col(), strict=True):
@@ -167,6 +170,12 @@ class BlockSpec:
         ]:
             if bound not in names:
                 raise ValueError(f"{self.name}: setting {bound!r} is not a parameter")
+
+
+def signature(state: Layout, inputs: Layout, parameters: Layout) -> tuple[ca.SX, ca.SX, ca.SX, ca.SX, ca.SX]:
+    """The symbols t, h, x, u, p of the one signature of every block function: output (t, x, u, p), update
+    (t, h, x, u, p); ``parameters`` is the whole p (:attr:`BlockSpec.parameter_vector`)."""
+    return ca.SX.sym("t"), ca.SX.sym("h"), state.symbol("x"), inputs.symbol("u"), parameters.symbol("p")
 
 
 def block_function(name: str, inputs: list[tuple[str, ca.SX]], outputs: list[tuple[str, ca.SX]]) -> ca.Function:

@@ -2,9 +2,7 @@
 
 from __future__ import annotations
 
-import casadi as ca
-
-from vafts_cosim.blocks.spec import BlockSpec, block_function
+from vafts_cosim.blocks.spec import BlockSpec, block_function, signature
 from vafts_cosim.layout import Field, Layout
 from vafts_cosim.models.contact import WALL_PARAMS, wall_force
 from vafts_cosim.models.omni import PLANT_OUTPUT
@@ -15,8 +13,7 @@ WALL_OUTPUT = Layout((Field("force", 3, "N", "contact force on the end effector,
 
 def wall_block() -> BlockSpec:
     """The unilateral spring-damper wall of vafts_cosim.models.contact, memoryless (direct feedthrough)."""
-    t, x = ca.SX.sym("t"), ca.SX.sym("x", 0)
-    u, p = WALL_INPUT.symbol("u"), WALL_PARAMS.symbol("p")
+    t, _, x, u, p = signature(Layout(()), WALL_INPUT, WALL_PARAMS)
     return BlockSpec(
         name="wall",
         model_identifier="VaftsWall",

@@ -99,8 +99,7 @@ class FmuSpec:
     def dependencies(self) -> tuple[dict[int, list[int]], dict[int, list[int]]]:
         """Structural dependencies per output vr: on inputs while stepping, on all knowns at initialization."""
         spec = self.block
-        t = ca.SX.sym("t")
-        p, u, x = spec.parameter_vector.symbol("p"), spec.inputs.symbol("u"), spec.state.symbol("x")
+        t, _, x, u, p = spec.symbols()
         y = spec.output(t, x, u, p)
         y0 = ca.substitute(y, x, spec.initial(p)) if spec.initial is not None else y
         knowns = ca.vertcat(p, u)  # value-reference order: parameters, settings, inputs

@@ -30,8 +30,7 @@ def output_update(spec: BlockSpec) -> ca.Function | None:
     """
     if spec.update is None or spec.internal_step is not None:
         return None
-    t, h = ca.SX.sym("t"), ca.SX.sym("h")
-    x, u, p = spec.state.symbol("x"), spec.inputs.symbol("u"), spec.parameter_vector.symbol("p")
+    t, h, x, u, p = spec.symbols()
     return ca.Function(
         f"{spec.name}_output_update",
         [t, h, x, u, p],
@@ -52,8 +51,7 @@ def advance(spec: BlockSpec) -> ca.Function | None:
     """
     if spec.update is None or any(spec.feedthrough.values()):
         return None
-    t, h, t_next = ca.SX.sym("t"), ca.SX.sym("h"), ca.SX.sym("t_next")
-    x, u, p = spec.state.symbol("x"), spec.inputs.symbol("u"), spec.parameter_vector.symbol("p")
+    (t, h, x, u, p), t_next = spec.symbols(), ca.SX.sym("t_next")
     x_next = spec.update(t, h, x, u, p)
     checks = [inv.function(x_next, p) for inv in spec.invariants]
     return ca.Function(
