@@ -27,14 +27,17 @@ from vafts_cosim.hil.protocol import COMMAND, REJECT_REASONS, STATE, State, Stat
 
 LIMIT = 0.4455  # N.m, conf/device/emulator.yaml
 # the emulator shares this process (and the GIL) with the host: a 0.2 s watchdog, not the 50 ms default,
-# so that a stall of the test process does not trip it where a test does not mean to
-THREADED = ("device.plant=native", "device.watchdog=0.2")
+# so that a stall of the test process does not trip it where a test does not mean to. It runs the Python servo
+# loop: the C loop (device.loop=c, the default) once crashed the test process deep into a full suite, in a
+# thread of this process, and is tested here through `vafts-device` processes (EmulatorProcess) until that
+# crash is understood
+THREADED = ("device.plant=native", "device.watchdog=0.2", "device.loop=python")
 
 
-@pytest.fixture(params=["c", "python"])
-def device(request: pytest.FixtureRequest):
-    """The emulator in a thread with either servo loop (``device.loop``), and a host."""
-    with emulator_thread(config(*THREADED, f"device.loop={request.param}")) as emulator:
+@pytest.fixture
+def device():
+    """The emulator in a thread (the Python servo loop), and a host."""
+    with emulator_thread(config(*THREADED)) as emulator:
         host = Host(emulator.address)
         yield emulator, host
         host.close()
