@@ -71,7 +71,7 @@ def test_shards_are_one_experiment_and_a_late_sample_fails_the_claim(tmp_path):
 
 def test_all_settled_inside_the_bound_holds_and_smc_has_no_bound(tmp_path):
     write_experiment(tmp_path / "a", [], rows([0.9, 1.2, np.nan], ["settled", "settled", "model_invalid"]))
-    write_experiment(tmp_path / "s", ["controller=smc"], rows([0.5, 2.0, 4.0]))
+    write_experiment(tmp_path / "s", ["controller=smc"], rows([0.5, 2.0, 4.1]))
     groups = fixed_time.group_experiments(fixed_time.find_experiments(tmp_path)[0])
     assert [g.label for g in groups] == ["AFTSMC continuous", "SMC"]
     assert fixed_time.verdict(groups[0]) == (
@@ -79,7 +79,8 @@ def test_all_settled_inside_the_bound_holds_and_smc_has_no_bound(tmp_path):
         "all 2 valid samples settle by 1.200 s, 5.1 times inside T_max = 6.152 s",
     )
     assert fixed_time.verdict(groups[1])[0] == fixed_time.NO_BOUND
-    assert "slope 2.188 s/rad" in fixed_time.section(groups, [])  # settling time grows with |e(0)| for the SMC
+    # settling time grows with |e(0)| for the SMC: by hand, over |e(0)| = 0.2, 1.0, 1.8 (rows()), 0.8 * 3.6 / 1.28
+    assert "slope 2.250 s/rad" in fixed_time.section(groups, [])
 
 
 def test_trials_of_a_search_are_one_group(tmp_path):

@@ -27,20 +27,43 @@ from vafts_cosim.hil.protocol import COMMAND, REJECT_REASONS, STATE, State, Stat
 
 LIMIT = 0.4455  # N.m, conf/device/emulator.yaml
 # the emulator shares this process (and the GIL) with the host: a 0.2 s watchdog, not the 50 ms default,
-# so that a stall of the test process does not trip it where a test does not mean to. It runs the Python servo
-# loop: the C loop (device.loop=c, the default) once crashed the test process deep into a full suite, in a
-# thread of this process, and is tested here through `vafts-device` processes (EmulatorProcess) until that
-# crash is understood
-THREADED = ("device.plant=native", "device.watchdog=0.2", "device.loop=python")
+# so that a stall of the test process does not trip it where a test does not mean to
+THREADED = ("device.plant=native", "device.watchdog=0.2")
 
 
-@pytest.fixture
-def device():
-    """The emulator in a thread (the Python servo loop), and a host."""
-    with emulator_thread(config(*THREADED)) as emulator:
+@pytest.fixture(params=["c", "python"])
+def device(request: pytest.FixtureRequest):
+    """The emulator in a thread with either servo loop (``device.loop``), and a host."""
+    with emulator_thread(config(*THREADED, f"device.loop={request.param}")) as emulator:
         host = Host(emulator.address)
         yield emulator, host
         host.close()
+
+
+def _servo_threads() -> list[threading.Thread]:
+    return [t for t in threading.enumerate() if t.name == "vafts-device-servo"]
+
+
+def test_a_signal_as_the_c_servo_loop_starts_cannot_leave_it_running(monkeypatch):
+    """A SIGINT just as ``serve`` has started its servo thread (an early first SIGTERM of ``vafts-device``): the
+    thread is stopped and joined before ``serve`` raises. Left running, it went on ticking a plant that
+    ``close`` then freed, on a socket number the next emulator reused (a segfault of a full suite)."""
+    emulator = DeviceEmulator(config(*THREADED, "device.loop=c"))
+    start = threading.Thread.start
+
+    def signalled_start(thread: threading.Thread) -> None:
+        start(thread)
+        os.kill(os.getpid(), signal.SIGINT)
+
+    monkeypatch.setattr(threading.Thread, "start", signalled_start)
+    try:
+        with pytest.raises(KeyboardInterrupt):
+            emulator.serve()
+        assert _servo_threads() == []
+    finally:
+        emulator._lib.vafts_device_stop(emulator.device)  # an orphan servo loop of a failed test ends here
+        assert wait_until(lambda: not _servo_threads(), 5.0)
+        emulator.close()
 
 
 def _resealed(data: bytes, offset: int, value: bytes) -> bytes:

@@ -4,11 +4,12 @@ from __future__ import annotations
 
 import os
 import signal
+import threading
 import time
 
 import pytest
 
-from vafts_cosim.interrupts import StopRequest, SweepInterrupt, handling, wait_for_running_jobs
+from vafts_cosim.interrupts import StopRequest, SweepInterrupt, handling, native_thread, wait_for_running_jobs
 
 
 def test_a_first_signal_requests_a_stop_and_a_second_one_raises():
@@ -66,3 +67,40 @@ def test_waiting_for_jobs_returns_those_without_a_summary(tmp_path):
     assert time.monotonic() - start >= 0.1
     (tmp_path / "1" / "summary.json").write_text("{}")
     assert wait_for_running_jobs(tmp_path, 10.0) == []
+
+
+def _named(name: str) -> list[threading.Thread]:
+    return [t for t in threading.enumerate() if t.name == name]
+
+
+def test_a_native_thread_is_stopped_and_joined_however_its_block_ends():
+    stopped = threading.Event()
+    with pytest.raises(ValueError), native_thread(stopped.wait, "native", stopped.set) as thread:
+        assert thread.is_alive() and not stopped.is_set()
+        raise ValueError
+    assert stopped.is_set() and _named("native") == []
+
+
+def test_a_signal_as_a_native_thread_starts_is_raised_in_its_block_after_the_start(monkeypatch):
+    """The signal is held back while the thread starts, so it raises where the thread is stopped and joined."""
+    stopped = threading.Event()
+    start = threading.Thread.start
+
+    def signalled_start(thread: threading.Thread) -> None:
+        os.kill(os.getpid(), signal.SIGINT)  # held back: no KeyboardInterrupt before the thread is running
+        start(thread)
+        assert thread.is_alive()
+
+    monkeypatch.setattr(threading.Thread, "start", signalled_start)
+    with pytest.raises(KeyboardInterrupt), native_thread(stopped.wait, "native", stopped.set) as thread:
+        thread.join(10)
+    assert stopped.is_set() and _named("native") == []
+
+
+def test_a_native_thread_inherits_the_held_signals(monkeypatch):
+    """SIGINT and SIGTERM go to the main thread, not into the compiled loop's waits."""
+    masks: list[set[signal.Signals]] = []
+    with native_thread(lambda: masks.append(signal.pthread_sigmask(signal.SIG_BLOCK, [])), "native", lambda: None):
+        pass
+    assert {signal.SIGINT, signal.SIGTERM} <= masks[0]
+    assert signal.SIGINT not in signal.pthread_sigmask(signal.SIG_BLOCK, [])

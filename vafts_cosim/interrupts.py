@@ -94,6 +94,37 @@ def handling(handler: Handler, signals: tuple[signal.Signals, ...] = (signal.SIG
             signal.signal(sig, old)  # type: ignore[arg-type]
 
 
+_HELD = {signal.SIGINT, signal.SIGTERM}
+
+
+@contextlib.contextmanager
+def native_thread(target: Callable[[], None], name: str, stop: Callable[[], None]) -> Iterator[threading.Thread]:
+    """A thread of compiled code (a paced run, a servo loop) that never outlives this block.
+
+    It starts with SIGINT and SIGTERM held back in the calling thread, so a signal cannot raise between
+    its start and the block (it would leave the thread stepping components that the caller then frees),
+    and it inherits that mask, so the signals go to the main thread. However the block ends, a second
+    signal included, the thread is told to ``stop`` and joined.
+    """
+    thread = threading.Thread(target=target, name=name)
+    try:
+        held = signal.pthread_sigmask(signal.SIG_BLOCK, _HELD)
+        try:
+            thread.start()
+        finally:
+            signal.pthread_sigmask(signal.SIG_SETMASK, held)
+        yield thread
+    finally:
+        while True:
+            try:
+                stop()
+                while thread.is_alive():
+                    thread.join()
+                break
+            except KeyboardInterrupt:  # a further signal meanwhile: the thread still must not outlive the block
+                continue
+
+
 def wait_for_running_jobs(sweep_dir: Path, timeout: float) -> list[Path]:
     """Wait until every started job under ``sweep_dir`` (a ``.hydra`` folder) has its ``summary.json``.
 

@@ -34,9 +34,9 @@ are Python's).
 
 from __future__ import annotations
 
-import contextlib
 import copy
 import ctypes
+import functools
 import heapq
 import itertools
 import json
@@ -74,6 +74,7 @@ from vafts_cosim.hil.protocol import (
     StateFlag,
 )
 from vafts_cosim.hil.realtime import RealtimeSection
+from vafts_cosim.interrupts import native_thread
 from vafts_cosim.master.core import CompiledLoop
 from vafts_cosim.master.graph import GraphBlock, GraphSpec, fmu_block, native_block
 from vafts_cosim.master.instances import component
@@ -408,16 +409,10 @@ class DeviceEmulator:
         if self._plant_core is None:
             self._open_plant_core()
         self._error, self.device.stop = None, 0
-        servo = threading.Thread(target=self._serve_compiled, name="vafts-device-servo")
-        servo.start()
-        try:
+        halt = functools.partial(self._lib.vafts_device_stop, self.device)
+        with native_thread(self._serve_compiled, "vafts-device-servo", halt) as servo:
             while servo.is_alive() and (stop is None or not stop.is_set()):
                 servo.join(_IDLE_POLL)
-        finally:
-            self._lib.vafts_device_stop(self.device)
-            while servo.is_alive():  # a second signal meanwhile must not leave the servo loop running
-                with contextlib.suppress(KeyboardInterrupt):
-                    servo.join()
         if self._error is not None:
             raise self._error
 

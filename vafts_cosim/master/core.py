@@ -18,7 +18,6 @@ from __future__ import annotations
 import contextlib
 import ctypes
 import functools
-import threading
 from collections.abc import Callable
 from ctypes import POINTER, Structure, c_bool, c_double, c_int, c_long, c_longlong, c_uint, c_void_p
 from pathlib import Path
@@ -31,6 +30,7 @@ from vafts_cosim.blocks.spec import substep_count
 from vafts_cosim.codegen.compile import CompiledLibrary, compile_c
 from vafts_cosim.errors import ComponentError
 from vafts_cosim.hil import compiled as rtlink
+from vafts_cosim.interrupts import native_thread
 from vafts_cosim.master.component import Component
 from vafts_cosim.master.engine import RecordSink, deliver
 from vafts_cosim.master.fmu import FMI3, FmuComponent, step_status
@@ -531,28 +531,25 @@ class CompiledLoop:
             self.lib.vafts_ring_release(ctypes.byref(ring), head)
             return head, *got
 
-        thread = threading.Thread(target=pace, name="vafts-paced-run")
         taken, held_k, held_rows = 0, ks[:0].copy(), rows[:0].copy()
         interrupted = False
-        thread.start()
-        try:
-            while thread.is_alive():
-                thread.join(DRAIN_EVERY)
-                taken, new_k, new_rows = take(taken)
-                if not len(new_k):
-                    continue
-                all_k, all_rows = np.concatenate([held_k, new_k]), np.concatenate([held_rows, new_rows])
-                held_k, held_rows = all_k[-1:], all_rows[-1:]
-                stop = self._deliver(sink, all_k[:-1], all_rows[:-1], False)
-                if stop is not None:
-                    return stop
-                if progress is not None:
-                    progress(min(int(held_k[0]), n_steps))
-        except KeyboardInterrupt:
-            interrupted = True
-        finally:
-            self.lib.vafts_ring_stop(ctypes.byref(ring))
-            thread.join()
+        halt = functools.partial(self.lib.vafts_ring_stop, ctypes.byref(ring))
+        with native_thread(pace, "vafts-paced-run", halt) as thread:
+            try:
+                while thread.is_alive():
+                    thread.join(DRAIN_EVERY)
+                    taken, new_k, new_rows = take(taken)
+                    if not len(new_k):
+                        continue
+                    all_k, all_rows = np.concatenate([held_k, new_k]), np.concatenate([held_rows, new_rows])
+                    held_k, held_rows = all_k[-1:], all_rows[-1:]
+                    stop = self._deliver(sink, all_k[:-1], all_rows[:-1], False)
+                    if stop is not None:
+                        return stop
+                    if progress is not None:
+                        progress(min(int(held_k[0]), n_steps))
+            except KeyboardInterrupt:
+                interrupted = True
         if isinstance(result[0], BaseException):
             raise result[0]
         done = result[0]
