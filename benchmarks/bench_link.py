@@ -22,6 +22,12 @@ are the link's own counts (``UdpLink.timing``, summary.json's ``link``: every st
 the targets of issue 13 are checked for every row: idle 0 misses, round trip p99 <= 0.3 ms and max
 <= 1 ms; with the hog at most 0.1 % missed steps.
 
+Before the rows, the **machine floor**: a C thread that never sleeps, pinned at SCHED_FIFO to the host's
+CPU, then to the device's, for ``--duration`` s each, counts the gaps in its own clock readings (times
+it did not run: the hypervisor or an interrupt took its virtual CPU). A step misses when the host or the
+device is held for most of its 1 ms slot, so on a machine whose floor shows stalls > 1 ms, no loop
+can reach 0 misses; the table prints both.
+
 Watchdog and link timeout are widened (``device.watchdog=0.25 link.timeout=0.3``, as the end-to-end
 tests) so that a stall of a shared machine is counted as misses instead of ending the run; ``--strict``
 keeps the 50 ms / 0.1 s defaults. The machine's load (``/proc/loadavg``) is printed before and after.
@@ -33,16 +39,20 @@ from __future__ import annotations
 
 import argparse
 import contextlib
+import ctypes
 import json
 import os
 import signal
 import subprocess
 import sys
 import tempfile
+import threading
 import time
 from collections.abc import Iterator, Sequence
 from pathlib import Path
 from typing import Any
+
+from vafts_cosim.codegen import compile_c
 
 ROOT = Path(__file__).resolve().parents[1]
 SCENARIO = ["scenario=hardware_1khz"]
@@ -180,6 +190,73 @@ def run(host: str, loop: str, hog: bool, args: argparse.Namespace, work: Path) -
     }
 
 
+STALL_PROBE = r"""
+#define _GNU_SOURCE
+#include <sched.h>
+#include <stdint.h>
+#include <time.h>
+static int64_t now(void) {
+    struct timespec t;
+    clock_gettime(CLOCK_MONOTONIC, &t);
+    return (int64_t)t.tv_sec * 1000000000 + t.tv_nsec;
+}
+/* Spin on `cpu` at SCHED_FIFO `priority` for `seconds`; out: gaps > 0.1, 0.5, 1 ms and the longest [ns]. */
+int probe(int cpu, int priority, double seconds, int64_t out[4]) {
+    cpu_set_t set;
+    CPU_ZERO(&set);
+    CPU_SET(cpu, &set);
+    struct sched_param p = {priority};
+    int fifo = sched_setaffinity(0, sizeof set, &set) == 0 && sched_setscheduler(0, SCHED_FIFO, &p) == 0;
+    int64_t last = now(), end = last + (int64_t)(seconds * 1e9);
+    out[0] = out[1] = out[2] = out[3] = 0;
+    while (last < end) {
+        int64_t t = now(), gap = t - last;
+        out[0] += gap > 100000;
+        out[1] += gap > 500000;
+        out[2] += gap > 1000000;
+        if (gap > out[3]) out[3] = gap;
+        last = t;
+    }
+    return fifo;
+}
+"""
+
+
+def machine_floor(cpus: Sequence[int], duration: float) -> list[dict[str, Any]]:
+    """The stalls a never-sleeping SCHED_FIFO thread sees on each of ``cpus``, one CPU after the other for
+    ``duration`` s each (two at once would starve the guest's own kernel threads and count their catch-up)."""
+    path, _ = compile_c({"stall_probe.c": STALL_PROBE}, "stall_probe")
+    lib = ctypes.CDLL(str(path))
+    results = []
+    for cpu in sorted(set(cpus)):
+        out = (ctypes.c_int64 * 4)()
+        fifo: list[int] = []
+        # on a thread of its own, which the probe pins and raises (this one keeps its affinity and policy)
+        probe = threading.Thread(
+            target=lambda c, o, f: f.append(lib.probe(c, 10, ctypes.c_double(duration), o)), args=(cpu, out, fifo)
+        )
+        probe.start()
+        probe.join()
+        results.append(
+            {"cpu": cpu, "fifo": bool(fifo[0]), "gaps_0.1ms": out[0], "gaps_0.5ms": out[1], "gaps_1ms": out[2]}
+            | {"max_gap_s": out[3] * 1e-9}
+        )
+    return results
+
+
+def floor_table(floor: list[dict[str, Any]], duration: float) -> str:
+    """The machine floor as a Markdown table."""
+    head = "| CPU | SCHED_FIFO | stalls > 0.1 / 0.5 / 1 ms | longest [ms] |"
+    title = f"Machine floor: a SCHED_FIFO thread that never sleeps, {duration:g} s on each CPU in turn"
+    lines = [title, "", head, "|---|---|---|---|"]
+    for f in floor:
+        lines.append(
+            f"| {f['cpu']} | {f['fifo']} | {f['gaps_0.1ms']} / {f['gaps_0.5ms']} / {f['gaps_1ms']} | "
+            f"{f['max_gap_s'] * 1e3:.3f} |"
+        )
+    return "\n".join(lines)
+
+
 def verdict(row: dict[str, Any]) -> str:
     """``pass`` or what missed issue 13's target for the row's load."""
     link = row["link"]
@@ -215,7 +292,8 @@ def table(rows: list[dict[str, Any]]) -> str:
             f"{t.get('missed_steps', '-')} | "
             f"{t.get('miss_fraction', 0) * 100:.3f} | {t.get('slips', '-')} | {t.get('held_states', '-')} | "
             f"{ms(t.get('latency_p50_s'))} / {ms(t.get('latency_p99_s'))} / {ms(t.get('latency_max_s'))} | "
-            f"{d.get('late_ticks', 0)} / {d.get('held_ticks', 0)} | FIFO {rt.get('sched_fifo')} on {rt.get('cpus')} | "
+            f"{d.get('late_ticks', 0)} / {d.get('held_ticks', 0)} | FIFO {rt.get('sched_fifo')} on {rt.get('cpus')}, "
+            f"awake {rt.get('keep_awake')} | "
             f"{r['loadavg_before']} -> {r['loadavg_after']} | {verdict(r)} |"
         )
     return "\n".join(lines)
@@ -233,12 +311,16 @@ def main(argv: Sequence[str] | None = None) -> int:
     ap.add_argument("--hog-cpu", type=int, default=1, help="the core the CPU hog spins on (default 1)")
     ap.add_argument("--strict", action="store_true", help="the default 50 ms watchdog and 0.1 s link timeout")
     ap.add_argument("--json", type=Path, default=None, help="also write the results here")
+    ap.add_argument("--no-floor", action="store_true", help="skip the machine-floor probe before the rows")
     ap.add_argument("--hold", default=None, help=argparse.SUPPRESS)  # internal: the link host of one row
     args = ap.parse_args(argv)
     if args.hold is not None:
         print(json.dumps(hold(json.loads(args.hold), args.duration)))
         return 0
     print(f"load average {load()}, {os.cpu_count()} CPUs; {args.duration:g} s per run", flush=True)
+    floor = [] if args.no_floor else machine_floor((args.host_cpu, args.device_cpu), args.duration)
+    if floor:
+        print(floor_table(floor, args.duration), flush=True)
     rows = []
     with tempfile.TemporaryDirectory(prefix="bench_link_") as tmp:
         for host in args.hosts.split(","):
@@ -247,8 +329,12 @@ def main(argv: Sequence[str] | None = None) -> int:
                     rows.append(run(host, loop, hog, args, Path(tmp)))
                     print(f"  {rows[-1]['name']}: {rows[-1]['status']}, {verdict(rows[-1])}", flush=True)
     print(table(rows))
+    if floor:
+        print()
+        print(floor_table(floor, args.duration))
     if args.json is not None:
-        args.json.write_text(json.dumps({"duration": args.duration, "cpus": os.cpu_count(), "rows": rows}, indent=2))
+        result = {"duration": args.duration, "cpus": os.cpu_count(), "floor": floor, "rows": rows}
+        args.json.write_text(json.dumps(result, indent=2))
     return int(any(r["loop"] == "c" and verdict(r) != "pass" for r in rows))
 
 

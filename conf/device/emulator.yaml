@@ -26,6 +26,8 @@ cpus: null
 # the loop sleeps to an absolute deadline this long [s] before each servo tick, then busy-waits to it
 # (at most half a period)
 spin: 5.0e-5
+# as link.keep_awake, for the emulator's CPUs
+keep_awake: true
 # the emulator's servo loop: c (vafts_cosim/hil/c/rtlink.c: each datagram handled and the plant stepped in C)
 # or python (the baseline). A config with injected faults (below) runs the Python loop: its queues are Python's
 loop: c

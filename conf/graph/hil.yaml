@@ -20,5 +20,6 @@ components:
       priority: ${link.priority}
       cpus: ${link.cpus}
       spin: ${link.spin}
+      keep_awake: ${link.keep_awake}
       loop: ${link.loop}
       max_miss_fraction: ${link.max_miss_fraction}

@@ -14,6 +14,10 @@ priority: 10
 cpus: null
 # the loop sleeps to an absolute deadline this long [s] before each slot, then busy-waits to it
 spin: 5.0e-5
+# keep the loop's CPUs (cpus, or all it may use) from halting while it sleeps between deadlines: a spinner at
+# SCHED_IDLE per CPU (any other thread preempts it) and /dev/cpu_dma_latency held at 0. Waking a halted CPU, above
+# all a virtual one, costs up to milliseconds; the price is those CPUs' idle time (docs/hardware-link.md)
+keep_awake: true
 # the paced exchange of each step: c (compiled, vafts_cosim/hil/c/rtlink.c) or python (the baseline loop)
 loop: c
 # a run whose fraction of missed steps (no answer before the slot ended, or started a period late) exceeds

@@ -283,6 +283,8 @@ class HardwareLinkConfig:
     cpus: Any = None
     # busy-wait this long [s] before each slot starts (after sleeping to an absolute deadline)
     spin: float = num("[0, 0.001)", why="less than a 1 ms slot")
+    # the loop's CPUs never halt while it sleeps (a SCHED_IDLE spinner per CPU, cpu_dma_latency 0)
+    keep_awake: bool = MISSING
     loop: LinkLoop = MISSING
     # a run whose fraction of missed steps (deadline missed or slipped) exceeds this ends `degraded`
     max_miss_fraction: float = num("[0, 1]", why="a fraction of the steps")
@@ -322,6 +324,8 @@ class DeviceConfig:
     end_stops: bool = MISSING
     # busy-wait this long [s] before each servo tick (after sleeping to an absolute deadline; at most half a period)
     spin: float = num("[0, inf)")
+    # as link.keep_awake, for the emulator's loop
+    keep_awake: bool = MISSING
     # the emulator's servo loop: c (vafts_cosim/hil/c/rtlink.c) or python (the baseline; any injected fault)
     loop: LinkLoop = MISSING
     faults: FaultConfig = field(default_factory=FaultConfig)

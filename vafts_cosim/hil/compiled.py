@@ -148,7 +148,7 @@ def sources() -> dict[str, str]:
 def library() -> ctypes.CDLL:
     """``librtlink.so`` (compiled on first use, cached by source hash), with its function signatures."""
     path, _ = compile_c(sources(), "rtlink")
-    lib = ctypes.CDLL(str(path))  # CDLL releases the GIL for the duration of each call
+    lib = ctypes.CDLL(str(path), use_errno=True)  # CDLL releases the GIL for the duration of each call
     lib.vafts_link_step.argtypes = (
         ctypes.POINTER(Link),
         ctypes.c_double,
@@ -177,6 +177,10 @@ def library() -> ctypes.CDLL:
     lib.vafts_device_serve.restype = ctypes.c_int32
     lib.vafts_device_stop.argtypes = (ctypes.POINTER(Device),)
     lib.vafts_device_stop.restype = None
+    lib.vafts_awake_start.argtypes = (ctypes.POINTER(ctypes.c_int32), ctypes.c_int32)
+    lib.vafts_awake_start.restype = ctypes.c_void_p
+    lib.vafts_awake_stop.argtypes = (ctypes.c_void_p,)
+    lib.vafts_awake_stop.restype = None
     for size, mirror in ((lib.vafts_link_size, Link), (lib.vafts_device_size, Device)):
         size.restype = ctypes.c_size_t
         if size() != ctypes.sizeof(mirror):

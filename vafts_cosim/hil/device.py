@@ -167,7 +167,7 @@ class DeviceEmulator:
         if not float(d.spin) >= 0:
             raise ConfigError(f"device.spin: need a busy-wait >= 0 s, got {d.spin}")
         self.spin = min(float(d.spin), self.period / 2)  # at most half a servo period
-        self.realtime = RealtimeSection(int(d.priority), d.cpus, "device")
+        self.realtime = RealtimeSection(int(d.priority), d.cpus, "device", bool(d.keep_awake))
         faults = d.faults
         injected = bool(faults.loss or faults.delay or faults.jitter) or faults.disconnect_after is not None
         #: the servo loop in C (device.loop=c without injected faults) or in Python

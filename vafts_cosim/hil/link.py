@@ -122,7 +122,7 @@ class UdpLink(HardwareLink):
             raise ConfigError(f"{name}: need 0 <= link.max_miss_fraction <= 1 and 0 <= link.spin < 1e-3 s")
         self.loop = link.loop.name
         self.compiled = self.loop == "c"
-        self.realtime = RealtimeSection(int(link.priority), link.cpus, "link")
+        self.realtime = RealtimeSection(int(link.priority), link.cpus, "link", bool(link.keep_awake))
         self._lib = compiled.library() if self.compiled else None
         self._kin = BufferedFunction(_kinematics().load(_KINEMATICS))
         self._kin.args[2][:] = _plant_parameters(name, parameters)

@@ -6,6 +6,10 @@
 #include <errno.h>
 #include <math.h>
 #include <poll.h>
+#include <pthread.h>
+#include <sched.h>
+#include <signal.h>
+#include <stdlib.h>
 #include <string.h>
 #include <sys/random.h>
 #include <sys/socket.h>
@@ -463,3 +467,92 @@ int32_t vafts_device_serve(vafts_device *d) {
 void vafts_device_stop(vafts_device *d) { __atomic_store_n(&d->stop, 1, __ATOMIC_RELAXED); }
 
 size_t vafts_device_size(void) { return sizeof(vafts_device); }
+
+/* --- keep-awake ----------------------------------------------------------------------------------- */
+
+typedef struct {
+    int32_t n;
+    int stop;
+    int32_t cpus[CPU_SETSIZE];
+    int state[CPU_SETSIZE]; /* 0: starting, 1: spinning, else the errno that stopped it */
+    pthread_t threads[CPU_SETSIZE];
+} awake;
+
+typedef struct {
+    awake *a;
+    int32_t i;
+} awake_arg;
+
+/* Pinned, then SCHED_IDLE (or no spinning at all: a spinner at the caller's policy would take the CPU). */
+static void *spin_awake(void *p) {
+    awake_arg arg = *(awake_arg *)p;
+    free(p);
+    awake *a = arg.a;
+    cpu_set_t set;
+    struct sched_param idle = {0};
+    CPU_ZERO(&set);
+    CPU_SET(a->cpus[arg.i], &set);
+    int state = sched_setaffinity(0, sizeof set, &set) || sched_setscheduler(0, SCHED_IDLE, &idle) ? errno : 1;
+    __atomic_store_n(&a->state[arg.i], state, __ATOMIC_RELEASE);
+    if (state != 1) return NULL;
+    while (!__atomic_load_n(&a->stop, __ATOMIC_RELAXED)) {
+#if defined(__x86_64__) || defined(__i386__)
+        __builtin_ia32_pause();
+#elif defined(__aarch64__)
+        __asm__ volatile("yield");
+#endif
+    }
+    return NULL;
+}
+
+void *vafts_awake_start(const int32_t *cpus, int32_t n) {
+    if (n < 0 || n > CPU_SETSIZE) {
+        errno = EINVAL;
+        return NULL;
+    }
+    awake *a = calloc(1, sizeof *a);
+    if (!a) return NULL;
+    sigset_t all, saved; /* the spinners take no signal: they stay with the caller's threads */
+    sigfillset(&all);
+    pthread_sigmask(SIG_BLOCK, &all, &saved);
+    pthread_attr_t attr; /* SCHED_OTHER until the spinner drops to SCHED_IDLE, whatever the caller runs at */
+    struct sched_param normal = {0};
+    pthread_attr_init(&attr);
+    pthread_attr_setinheritsched(&attr, PTHREAD_EXPLICIT_SCHED);
+    pthread_attr_setschedpolicy(&attr, SCHED_OTHER);
+    pthread_attr_setschedparam(&attr, &normal);
+    int err = 0;
+    for (int32_t i = 0; i < n && !err; i++) {
+        awake_arg *arg = malloc(sizeof *arg);
+        if (!arg) {
+            err = ENOMEM;
+            break;
+        }
+        *arg = (awake_arg){a, i};
+        a->cpus[i] = cpus[i];
+        err = pthread_create(&a->threads[i], &attr, spin_awake, arg);
+        if (err) free(arg);
+        else a->n++;
+    }
+    pthread_attr_destroy(&attr);
+    pthread_sigmask(SIG_SETMASK, &saved, NULL);
+    for (int32_t i = 0; i < a->n; i++) { /* each spinner says whether it spins */
+        int state;
+        while ((state = __atomic_load_n(&a->state[i], __ATOMIC_ACQUIRE)) == 0) sched_yield();
+        if (state != 1 && !err) err = state;
+    }
+    if (err) {
+        vafts_awake_stop(a);
+        errno = err;
+        return NULL;
+    }
+    return a;
+}
+
+void vafts_awake_stop(void *handle) {
+    awake *a = handle;
+    if (!a) return;
+    __atomic_store_n(&a->stop, 1, __ATOMIC_RELAXED);
+    for (int32_t i = 0; i < a->n; i++) pthread_join(a->threads[i], NULL);
+    free(a);
+}

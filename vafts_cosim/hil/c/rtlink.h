@@ -141,4 +141,11 @@ void vafts_device_stop(vafts_device *d);
 /* sizeof(vafts_device), for the caller's check of its mirror. */
 size_t vafts_device_size(void);
 
+/* Keep-awake (docs/hardware-link.md, "Real-time section"): one thread per CPU of `cpus`, pinned to it at
+ * SCHED_IDLE, spinning until vafts_awake_stop(), so that the CPU never halts while a real-time loop on it
+ * sleeps between deadlines: waking a halted virtual CPU costs a trip through the hypervisor. Any other
+ * thread preempts it at once. Returns a handle, or NULL (errno set) if a thread could not be started. */
+void *vafts_awake_start(const int32_t *cpus, int32_t n);
+void vafts_awake_stop(void *handle);
+
 #endif
