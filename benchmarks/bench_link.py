@@ -170,19 +170,20 @@ def run(host: str, loop: str, hog: bool, args: argparse.Namespace, work: Path) -
         if proc.returncode != 0:
             raise SystemExit(f"{name}: the link host failed (exit {proc.returncode}): {proc.stderr[-2000:]}")
         result = json.loads(proc.stdout.strip().splitlines()[-1])
-        status, link = result["status"], result["link"]
+        status, message, link = result["status"], "", result["link"]
     else:
         summary_path = work / "run" / "summary.json"
         if not summary_path.is_file():
             raise SystemExit(f"{name}: vafts-sim wrote no summary (exit {proc.returncode}): {proc.stderr[-2000:]}")
         summary = json.loads(summary_path.read_text())
-        status, link = summary["status"], next(iter(summary.get("link", {}).values()), {})
+        status, message, link = summary["status"], summary["message"], next(iter(summary.get("link", {}).values()), {})
     return {
         "name": name,
         "host": host,
         "loop": loop,
         "load": "hog" if hog else "idle",
         "status": status,
+        "message": message,
         "loadavg_before": before,
         "loadavg_after": load(),
         "link": link,
@@ -327,7 +328,9 @@ def main(argv: Sequence[str] | None = None) -> int:
             for hog in (h == "hog" for h in args.loads.split(",")):
                 for loop in (x for x in args.loops.split(",") if x in HOST_LOOPS[host]):
                     rows.append(run(host, loop, hog, args, Path(tmp)))
-                    print(f"  {rows[-1]['name']}: {rows[-1]['status']}, {verdict(rows[-1])}", flush=True)
+                    r = rows[-1]
+                    said = f" ({r['message']})" if r["status"] not in ("ok", "degraded") else ""
+                    print(f"  {r['name']}: {r['status']}{said}, {verdict(r)}", flush=True)
     print(table(rows))
     if floor:
         print()
