@@ -5,6 +5,8 @@ from __future__ import annotations
 import gc
 import logging
 import os
+import subprocess
+import sys
 from pathlib import Path
 
 import pytest
@@ -81,3 +83,19 @@ def test_a_refused_keep_awake_is_logged_and_leaves_no_thread(caplog):
         assert section.granted["keep_awake"] is None
     assert "device: keep-awake on CPUs [4095] refused (Invalid argument)" in caplog.text
     assert set(_threads()) <= threads
+
+
+def test_keep_awake_starts_from_a_loop_already_at_sched_fifo_on_that_cpu():
+    """Keep-awake from a thread already at SCHED_FIFO on that CPU (a section nested in another). The caller
+    sleeps on a semaphore while its spinners start: when it spun on sched_yield instead, it starved the spinner
+    pinned to its own CPU until the kernel's slice for normal threads let it run, and a device asked to stop
+    meanwhile never served (tests/test_bad_input.py::test_malformed_datagrams_... failed so every time)."""
+    code = (
+        "from vafts_cosim.hil.realtime import RealtimeSection\n"
+        f"with RealtimeSection(10, [{CPUS[0]}], 'link') as fifo:\n"
+        f"    with RealtimeSection(0, [{CPUS[0]}], 'device', keep_awake=True) as awake:\n"
+        "        print(fifo.granted['sched_fifo'], awake.granted['keep_awake'])\n"
+    )
+    proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
+    assert proc.returncode == 0, proc.stderr
+    assert proc.stdout.split()[1:] == [f"[{CPUS[0]}]"]

@@ -83,6 +83,8 @@ class RealtimeSection:
                 gc.disable()
             _gc_holders += 1
         self._gc = True
+        # before the loop's own affinity and SCHED_FIFO: the spinners start at SCHED_OTHER from this thread
+        awake = self._hold_awake() if self.keep_awake else None
         if self.cpus is not None:
             try:
                 self._saved_cpus = os.sched_getaffinity(0)
@@ -98,7 +100,6 @@ class RealtimeSection:
                 self._saved_policy, fifo = saved, self.priority
             except OSError:
                 log.warning("%s: SCHED_FIFO %d refused (needs CAP_SYS_NICE)", self.what, self.priority)
-        awake = self._hold_awake() if self.keep_awake else None
         self._saved_slack = _prctl(_PR_GET_TIMERSLACK, 0)
         if self._saved_slack > 0:
             _prctl(_PR_SET_TIMERSLACK, 1)

@@ -8,6 +8,7 @@
 #include <poll.h>
 #include <pthread.h>
 #include <sched.h>
+#include <semaphore.h>
 #include <signal.h>
 #include <stdlib.h>
 #include <string.h>
@@ -474,8 +475,9 @@ typedef struct {
     int32_t n;
     int stop;
     int32_t cpus[CPU_SETSIZE];
-    int state[CPU_SETSIZE]; /* 0: starting, 1: spinning, else the errno that stopped it */
+    int state[CPU_SETSIZE]; /* 1: spinning, else the errno that stopped it */
     pthread_t threads[CPU_SETSIZE];
+    sem_t ready; /* posted by each spinner once its state is set: the caller sleeps on it, never spins */
 } awake;
 
 typedef struct {
@@ -493,7 +495,8 @@ static void *spin_awake(void *p) {
     CPU_ZERO(&set);
     CPU_SET(a->cpus[arg.i], &set);
     int state = sched_setaffinity(0, sizeof set, &set) || sched_setscheduler(0, SCHED_IDLE, &idle) ? errno : 1;
-    __atomic_store_n(&a->state[arg.i], state, __ATOMIC_RELEASE);
+    a->state[arg.i] = state;
+    sem_post(&a->ready);
     if (state != 1) return NULL;
     while (!__atomic_load_n(&a->stop, __ATOMIC_RELAXED)) {
 #if defined(__x86_64__) || defined(__i386__)
@@ -512,6 +515,7 @@ void *vafts_awake_start(const int32_t *cpus, int32_t n) {
     }
     awake *a = calloc(1, sizeof *a);
     if (!a) return NULL;
+    sem_init(&a->ready, 0, 0);
     sigset_t all, saved; /* the spinners take no signal: they stay with the caller's threads */
     sigfillset(&all);
     pthread_sigmask(SIG_BLOCK, &all, &saved);
@@ -536,11 +540,11 @@ void *vafts_awake_start(const int32_t *cpus, int32_t n) {
     }
     pthread_attr_destroy(&attr);
     pthread_sigmask(SIG_SETMASK, &saved, NULL);
-    for (int32_t i = 0; i < a->n; i++) { /* each spinner says whether it spins */
-        int state;
-        while ((state = __atomic_load_n(&a->state[i], __ATOMIC_ACQUIRE)) == 0) sched_yield();
-        if (state != 1 && !err) err = state;
-    }
+    for (int32_t i = 0; i < a->n; i++) /* each spinner says whether it spins (a real-time caller sleeps here) */
+        while (sem_wait(&a->ready) != 0) {
+        }
+    for (int32_t i = 0; i < a->n && !err; i++)
+        if (a->state[i] != 1) err = a->state[i];
     if (err) {
         vafts_awake_stop(a);
         errno = err;
@@ -554,5 +558,6 @@ void vafts_awake_stop(void *handle) {
     if (!a) return;
     __atomic_store_n(&a->stop, 1, __ATOMIC_RELAXED);
     for (int32_t i = 0; i < a->n; i++) pthread_join(a->threads[i], NULL);
+    sem_destroy(&a->ready);
     free(a);
 }
