@@ -53,6 +53,7 @@ from pathlib import Path
 from typing import Any
 
 from vafts_cosim.codegen import compile_c
+from vafts_cosim.hil.realtime import RealtimeSection
 
 ROOT = Path(__file__).resolve().parents[1]
 SCENARIO = ["scenario=hardware_1khz"]
@@ -192,8 +193,7 @@ def run(host: str, loop: str, hog: bool, args: argparse.Namespace, work: Path) -
 
 
 STALL_PROBE = r"""
-#define _GNU_SOURCE
-#include <sched.h>
+#define _POSIX_C_SOURCE 199309L
 #include <stdint.h>
 #include <time.h>
 static int64_t now(void) {
@@ -201,13 +201,8 @@ static int64_t now(void) {
     clock_gettime(CLOCK_MONOTONIC, &t);
     return (int64_t)t.tv_sec * 1000000000 + t.tv_nsec;
 }
-/* Spin on `cpu` at SCHED_FIFO `priority` for `seconds`; out: gaps > 0.1, 0.5, 1 ms and the longest [ns]. */
-int probe(int cpu, int priority, double seconds, int64_t out[4]) {
-    cpu_set_t set;
-    CPU_ZERO(&set);
-    CPU_SET(cpu, &set);
-    struct sched_param p = {priority};
-    int fifo = sched_setaffinity(0, sizeof set, &set) == 0 && sched_setscheduler(0, SCHED_FIFO, &p) == 0;
+/* Spin for `seconds`, reading the clock; out: gaps > 0.1, 0.5, 1 ms between two readings and the longest [ns]. */
+void probe(double seconds, int64_t out[4]) {
     int64_t last = now(), end = last + (int64_t)(seconds * 1e9);
     out[0] = out[1] = out[2] = out[3] = 0;
     while (last < end) {
@@ -218,30 +213,28 @@ int probe(int cpu, int priority, double seconds, int64_t out[4]) {
         if (gap > out[3]) out[3] = gap;
         last = t;
     }
-    return fifo;
 }
 """
 
 
 def machine_floor(cpus: Sequence[int], duration: float) -> list[dict[str, Any]]:
-    """The stalls a never-sleeping SCHED_FIFO thread sees on each of ``cpus``, one CPU after the other for
-    ``duration`` s each (two at once would starve the guest's own kernel threads and count their catch-up)."""
+    """The stalls a never-sleeping thread sees on each of ``cpus`` in the loops' real-time section (pinned, SCHED_FIFO
+    10), one CPU after the other for ``duration`` s each (two at once would starve the guest's own kernel threads)."""
     path, _ = compile_c({"stall_probe.c": STALL_PROBE}, "stall_probe")
-    lib = ctypes.CDLL(str(path))
-    results = []
-    for cpu in sorted(set(cpus)):
+    lib = ctypes.CDLL(str(path))  # releases the GIL while it spins
+    results: list[dict[str, Any]] = []
+
+    def spin(cpu: int) -> None:  # on a thread of its own, so that this one keeps its affinity and policy
         out = (ctypes.c_int64 * 4)()
-        fifo: list[int] = []
-        # on a thread of its own, which the probe pins and raises (this one keeps its affinity and policy)
-        probe = threading.Thread(
-            target=lambda c, o, f: f.append(lib.probe(c, 10, ctypes.c_double(duration), o)), args=(cpu, out, fifo)
-        )
+        with RealtimeSection(10, [cpu], "floor") as section:
+            lib.probe(ctypes.c_double(duration), out)
+        gaps = {"gaps_0.1ms": out[0], "gaps_0.5ms": out[1], "gaps_1ms": out[2], "max_gap_s": out[3] * 1e-9}
+        results.append({"cpu": cpu, "fifo": section.granted["sched_fifo"] is not None, **gaps})
+
+    for cpu in sorted(set(cpus)):
+        probe = threading.Thread(target=spin, args=(cpu,))
         probe.start()
         probe.join()
-        results.append(
-            {"cpu": cpu, "fifo": bool(fifo[0]), "gaps_0.1ms": out[0], "gaps_0.5ms": out[1], "gaps_1ms": out[2]}
-            | {"max_gap_s": out[3] * 1e-9}
-        )
     return results
 
 

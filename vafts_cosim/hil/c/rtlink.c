@@ -471,33 +471,34 @@ size_t vafts_device_size(void) { return sizeof(vafts_device); }
 
 /* --- keep-awake ----------------------------------------------------------------------------------- */
 
-typedef struct {
-    int32_t n;
-    int stop;
-    int32_t cpus[CPU_SETSIZE];
-    int state[CPU_SETSIZE]; /* 1: spinning, else the errno that stopped it */
-    pthread_t threads[CPU_SETSIZE];
-    sem_t ready; /* posted by each spinner once its state is set: the caller sleeps on it, never spins */
-} awake;
+typedef struct awake awake;
 
 typedef struct {
     awake *a;
-    int32_t i;
-} awake_arg;
+    int32_t cpu;
+    int state; /* 1: spinning, else the errno that stopped it */
+    pthread_t thread;
+} spinner;
+
+struct awake {
+    int32_t n;
+    int stop;
+    sem_t ready; /* posted by each spinner once its state is set: the caller sleeps on it, never spins */
+    spinner spinners[CPU_SETSIZE];
+};
 
 /* Pinned, then SCHED_IDLE (or no spinning at all: a spinner at the caller's policy would take the CPU). */
 static void *spin_awake(void *p) {
-    awake_arg arg = *(awake_arg *)p;
-    free(p);
-    awake *a = arg.a;
+    spinner *me = p;
     cpu_set_t set;
     struct sched_param idle = {0};
     CPU_ZERO(&set);
-    CPU_SET(a->cpus[arg.i], &set);
-    int state = sched_setaffinity(0, sizeof set, &set) || sched_setscheduler(0, SCHED_IDLE, &idle) ? errno : 1;
-    a->state[arg.i] = state;
+    CPU_SET(me->cpu, &set);
+    me->state = sched_setaffinity(0, sizeof set, &set) || sched_setscheduler(0, SCHED_IDLE, &idle) ? errno : 1;
+    int spinning = me->state == 1;
+    awake *a = me->a;
     sem_post(&a->ready);
-    if (state != 1) return NULL;
+    if (!spinning) return NULL;
     while (!__atomic_load_n(&a->stop, __ATOMIC_RELAXED)) {
 #if defined(__x86_64__) || defined(__i386__)
         __builtin_ia32_pause();
@@ -527,16 +528,10 @@ void *vafts_awake_start(const int32_t *cpus, int32_t n) {
     pthread_attr_setschedparam(&attr, &normal);
     int err = 0;
     for (int32_t i = 0; i < n && !err; i++) {
-        awake_arg *arg = malloc(sizeof *arg);
-        if (!arg) {
-            err = ENOMEM;
-            break;
-        }
-        *arg = (awake_arg){a, i};
-        a->cpus[i] = cpus[i];
-        err = pthread_create(&a->threads[i], &attr, spin_awake, arg);
-        if (err) free(arg);
-        else a->n++;
+        spinner *s = &a->spinners[i];
+        *s = (spinner){.a = a, .cpu = cpus[i]};
+        err = pthread_create(&s->thread, &attr, spin_awake, s);
+        a->n += !err;
     }
     pthread_attr_destroy(&attr);
     pthread_sigmask(SIG_SETMASK, &saved, NULL);
@@ -544,7 +539,7 @@ void *vafts_awake_start(const int32_t *cpus, int32_t n) {
         while (sem_wait(&a->ready) != 0) {
         }
     for (int32_t i = 0; i < a->n && !err; i++)
-        if (a->state[i] != 1) err = a->state[i];
+        if (a->spinners[i].state != 1) err = a->spinners[i].state;
     if (err) {
         vafts_awake_stop(a);
         errno = err;
@@ -557,7 +552,7 @@ void vafts_awake_stop(void *handle) {
     awake *a = handle;
     if (!a) return;
     __atomic_store_n(&a->stop, 1, __ATOMIC_RELAXED);
-    for (int32_t i = 0; i < a->n; i++) pthread_join(a->threads[i], NULL);
+    for (int32_t i = 0; i < a->n; i++) pthread_join(a->spinners[i].thread, NULL);
     sem_destroy(&a->ready);
     free(a);
 }
