@@ -27,6 +27,12 @@ it did not run: the hypervisor or an interrupt took its virtual CPU). A step mis
 device is held for most of its 1 ms slot, so on a machine whose floor shows stalls > 1 ms, no loop
 can reach 0 misses; the table prints both.
 
+``--views off,on`` runs each ``run`` and ``core`` row twice, without and with the live view
+(``log.live=true``, the default ``log.live_every``): a Foxglove WebSocket client of this script (the
+``websockets`` package, as tests/test_live.py) subscribes to every channel before the first step
+(``log.live_wait``) and reads until the run ends; the ``view`` column says how many messages it received
+and the table puts each row with the view beside the row without (the ``link`` host has no log, so no view).
+
 Watchdog and link timeout are widened (``device.watchdog=0.25 link.timeout=0.3``, as the end-to-end
 tests) so that a stall of a shared machine is counted as misses instead of ending the run; ``--strict``
 keeps the 50 ms / 0.1 s defaults. The machine's load (``/proc/loadavg``) is printed before and after.
@@ -61,6 +67,10 @@ TOLERANT = {"device": ["device.watchdog=0.25"], "link": ["link.timeout=0.3"]}
 TARGETS = {"idle": (0.0, 0.3e-3, 1e-3), "hog": (1e-3, None, None)}
 #: the link.loop values each host runs (the compiled core runs the exchange in C only)
 HOST_LOOPS = {"link": ("python", "c"), "run": ("python", "c"), "core": ("c",)}
+#: the hosts that can serve the live view (the link host writes no log)
+VIEW_HOSTS = ("run", "core")
+#: the live view's overrides: a free port, and the run waits (up to 60 s) for the benchmark's client
+VIEW = ["log.live=true", "log.live_port=0", "log.live_wait=60"]
 
 
 def load() -> str:
@@ -149,14 +159,16 @@ def hold(overrides: Sequence[str], duration: float) -> dict[str, Any]:
     return {"status": status, "link": link.timing()}
 
 
-def run(host: str, loop: str, hog: bool, args: argparse.Namespace, work: Path) -> dict[str, Any]:
-    """One benchmark row: ``host`` (link or run) with ``loop``, idle or with the hog, and the device's counts."""
-    name = f"{host}_{loop}_{'hog' if hog else 'idle'}"
+def run(host: str, loop: str, hog: bool, view: bool, args: argparse.Namespace, work: Path) -> dict[str, Any]:
+    """One benchmark row: ``host`` with ``loop``, idle or with the hog, with or without the live view (and its
+    client), and the device's counts."""
+    name = f"{host}_{loop}_{'hog' if hog else 'idle'}{'_view' if view else ''}"
     work = work / name
     work.mkdir()
     tolerant = {"device": [], "link": []} if args.strict else TOLERANT
     dev = [f"device.cpus=[{args.device_cpu}]", *tolerant["device"]]
     before = load()
+    received: dict[str, int] = {}
     with cpu_hog(args.hog_cpu) if hog else contextlib.nullcontext(), device(work / "device", dev) as (port, counts):
         overrides = [f"link.port={port}", f"link.loop={loop}", f"link.cpus=[{args.host_cpu}]", *tolerant["link"]]
         if host == "link":
@@ -164,17 +176,24 @@ def run(host: str, loop: str, hog: bool, args: argparse.Namespace, work: Path) -
         else:
             cmd = [sys.executable, "-m", "vafts_cosim", *SCENARIO, "engine=master", "graph=hil", *overrides]
             cmd += [f"engine.compiled={host == 'core'}", f"sim.duration={args.duration}"]
-            cmd += [f"hydra.run.dir={work / 'run'}"]
-        proc = subprocess.run(cmd, cwd=work, capture_output=True, text=True)
+            cmd += [f"hydra.run.dir={work / 'run'}", *(VIEW if view else [])]
+        stdout, stderr = work / "stdout.txt", work / "stderr.txt"
+        env = {**os.environ, "PYTHONUNBUFFERED": "1"}  # the live view's address reaches the file at once
+        with stdout.open("w") as out_file, stderr.open("w") as err_file:
+            proc = subprocess.Popen(cmd, cwd=work, stdout=out_file, stderr=err_file, text=True, env=env)
+        if view:
+            watch(proc, stdout, received)
+        proc.wait()
+        out, err = stdout.read_text(), stderr.read_text()
     if host == "link":
         if proc.returncode != 0:
-            raise SystemExit(f"{name}: the link host failed (exit {proc.returncode}): {proc.stderr[-2000:]}")
-        result = json.loads(proc.stdout.strip().splitlines()[-1])
+            raise SystemExit(f"{name}: the link host failed (exit {proc.returncode}): {err[-2000:]}")
+        result = json.loads(out.strip().splitlines()[-1])
         status, message, link = result["status"], "", result["link"]
     else:
         summary_path = work / "run" / "summary.json"
         if not summary_path.is_file():
-            raise SystemExit(f"{name}: vafts-sim wrote no summary (exit {proc.returncode}): {proc.stderr[-2000:]}")
+            raise SystemExit(f"{name}: vafts-sim wrote no summary (exit {proc.returncode}): {err[-2000:]}")
         summary = json.loads(summary_path.read_text())
         status, message, link = summary["status"], summary["message"], next(iter(summary.get("link", {}).values()), {})
     return {
@@ -182,6 +201,7 @@ def run(host: str, loop: str, hog: bool, args: argparse.Namespace, work: Path) -
         "host": host,
         "loop": loop,
         "load": "hog" if hog else "idle",
+        "view": received if view else None,
         "status": status,
         "message": message,
         "loadavg_before": before,
@@ -189,6 +209,35 @@ def run(host: str, loop: str, hog: bool, args: argparse.Namespace, work: Path) -
         "link": link,
         "device": counts,
     }
+
+
+#: the protocol the live view's server speaks, and its message-data frame's opcode
+SUBPROTOCOL, MESSAGE_DATA = "foxglove.sdk.v1", 1
+
+
+def watch(proc: subprocess.Popen[str], stdout: Path, received: dict[str, int]) -> None:
+    """The live view's client: the URL from the run's ``stdout`` (polled while it runs), then subscribe to every
+    advertised channel and count the messages until the run closes the connection (``received['messages']``)."""
+    from websockets.sync.client import connect
+
+    url = None
+    while url is None and proc.poll() is None:
+        time.sleep(0.05)
+        said = [x for x in stdout.read_text().splitlines() if "live view on " in x]
+        url = said[0].split("live view on ")[1].split()[0] if said else None
+    if url is None:
+        received["error"] = 1
+        return
+    received["messages"] = 0
+    with contextlib.suppress(Exception), connect(url, subprotocols=[SUBPROTOCOL], max_size=None) as ws:
+        channels: list[int] = []
+        while not channels:  # serverInfo, then advertise
+            msg = json.loads(ws.recv(timeout=60))
+            channels = [c["id"] for c in msg.get("channels", [])] if msg["op"] == "advertise" else []
+        subscriptions = [{"id": i, "channelId": c} for i, c in enumerate(channels)]
+        ws.send(json.dumps({"op": "subscribe", "subscriptions": subscriptions}))
+        for frame in ws:  # until the run closes the connection (ConnectionClosed ends the block)
+            received["messages"] += isinstance(frame, bytes) and frame[0] == MESSAGE_DATA
 
 
 STALL_PROBE = r"""
@@ -266,6 +315,13 @@ def verdict(row: dict[str, Any]) -> str:
     return "pass" if not failed else "FAIL: " + ", ".join(failed)
 
 
+def viewed(view: dict[str, int] | None) -> str:
+    """The view column: off, or the messages its client received."""
+    if view is None:
+        return "off"
+    return "on: no client" if "error" in view else f"on: {view['messages']} msgs"
+
+
 def table(rows: list[dict[str, Any]]) -> str:
     """The results as a Markdown table."""
 
@@ -273,7 +329,8 @@ def table(rows: list[dict[str, Any]]) -> str:
         return "-" if v is None else f"{v * 1e3:.3f}"
 
     head = (
-        "| host | loop | load | status | steps | missed | missed % | slips | held | round trip p50 / p99 / max [ms] | "
+        "| host | loop | load | view | status | steps | missed | missed % | slips | held | "
+        "round trip p50 / p99 / max [ms] | "
         "device late / held ticks | realtime | load avg before -> after | target |"
     )
     lines = [head, "|" + "---|" * head.count(" | ") + "---|"]
@@ -281,7 +338,7 @@ def table(rows: list[dict[str, Any]]) -> str:
         t, d = r["link"], r["device"]
         rt = t.get("realtime") or {}
         lines.append(
-            f"| {r['host']} | {r['loop']} | {r['load']} | {r['status']} | {t.get('steps', 0)} | "
+            f"| {r['host']} | {r['loop']} | {r['load']} | {viewed(r['view'])} | {r['status']} | {t.get('steps', 0)} | "
             f"{t.get('missed_steps', '-')} | "
             f"{t.get('miss_fraction', 0) * 100:.3f} | {t.get('slips', '-')} | {t.get('held_states', '-')} | "
             f"{ms(t.get('latency_p50_s'))} / {ms(t.get('latency_p99_s'))} / {ms(t.get('latency_max_s'))} | "
@@ -299,6 +356,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     ap.add_argument("--hosts", default="link,run,core", help="comma-separated: link, run, core (default all)")
     ap.add_argument("--loops", default="python,c", help="comma-separated link.loop values (default python,c)")
     ap.add_argument("--loads", default="idle,hog", help="comma-separated: idle, hog (default both)")
+    ap.add_argument("--views", default="off", help="comma-separated: off, on (the live view; default off)")
     ap.add_argument("--host-cpu", type=int, default=0)
     ap.add_argument("--device-cpu", type=int, default=1)
     ap.add_argument("--hog-cpu", type=int, default=1, help="the core the CPU hog spins on (default 1)")
@@ -319,10 +377,11 @@ def main(argv: Sequence[str] | None = None) -> int:
         for host in args.hosts.split(","):
             for hog in (h == "hog" for h in args.loads.split(",")):
                 for loop in (x for x in args.loops.split(",") if x in HOST_LOOPS[host]):
-                    rows.append(run(host, loop, hog, args, Path(tmp)))
-                    r = rows[-1]
-                    said = f" ({r['message']})" if r["status"] not in ("ok", "degraded") else ""
-                    print(f"  {r['name']}: {r['status']}{said}, {verdict(r)}", flush=True)
+                    for view in (v == "on" for v in args.views.split(",") if v == "off" or host in VIEW_HOSTS):
+                        rows.append(run(host, loop, hog, view, args, Path(tmp)))
+                        r = rows[-1]
+                        said = f" ({r['message']})" if r["status"] not in ("ok", "degraded") else ""
+                        print(f"  {r['name']}: {r['status']}{said}, {viewed(r['view'])}, {verdict(r)}", flush=True)
     print(table(rows))
     if floor:
         print()

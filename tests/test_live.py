@@ -158,3 +158,39 @@ def test_a_hil_run_with_the_view_on_is_paced_by_its_device_and_loses_no_record(t
     assert summary["wall_time_s"] < 6.0
     joint = next(c for c, ch in channels.items() if ch["topic"] == "/joint_states")
     assert len(got[joint]) == summary["steps"] + 1  # every record, t = 0 .. 2 s
+
+
+def test_a_hil_runs_view_queues_and_drops_and_never_waits_on_a_stalled_sender(tmp_path):
+    """paced_elsewhere (a run through a hardware link): write() only queues; a stalled sender costs the loop
+    nothing, the oldest blocks are dropped beyond the queue, and the newest are sent in order once it resumes."""
+    import threading
+
+    import numpy as np
+
+    from vafts_cosim.config.compose import load_config
+    from vafts_cosim.engines.select import make_engine
+    from vafts_cosim.log import McapLog
+    from vafts_cosim.log import live as live_mod
+
+    signals = make_engine(load_config([])).signals
+    log = McapLog(tmp_path / "x.mcap", signals, 1e-3, "ros2", None)
+    view = live_mod.LiveView(log, host="127.0.0.1", port=0, rate=1.0, paced_elsewhere=True)
+    entered, resume, sent = threading.Event(), threading.Event(), []
+
+    def stalled(ks: np.ndarray, rows: np.ndarray) -> None:  # the view's thread, held until the loop is done
+        entered.set()
+        assert resume.wait(30), "never resumed"
+        sent.extend(ks.tolist())
+
+    view.sender.send = stalled
+    extra = 10
+    rows = np.zeros((1, len(signals)))
+    with view:
+        view.write(np.array([0]), rows)
+        assert entered.wait(30)  # the view's thread holds record 0
+        for k in range(1, live_mod.QUEUE + extra + 1):
+            view.write(np.array([k]), rows)
+        resume.set()  # reached only because every write returned while the sender was stalled
+    log.close()
+    assert view.counts()["records_dropped"] == extra
+    assert sent == [0, *range(extra + 1, live_mod.QUEUE + extra + 1)]  # the oldest queued were dropped, in order

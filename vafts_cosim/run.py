@@ -389,6 +389,8 @@ def _run(cfg: DictConfig, out_dir: Path, quiet: bool, overrides: list[str], swep
             with bar, handling(stop), live if live is not None else contextlib.nullcontext():
                 outcome = engine.run(n_steps, Tee(*sinks), progress)
             summary |= {"status": outcome.status, "message": outcome.message, "steps": outcome.steps}
+            if live is not None:
+                summary["live"] = live.counts()
             links = link_timing(engine)
             if links:
                 summary["link"] = links

@@ -6,14 +6,18 @@ The channels are those of the run's ROS 2 log, declared once by :class:`~vafts_c
 to ``log.live_host`` (127.0.0.1 unless configured) on ``log.live_port``. A record of every ``log.live_every``
 logged ones is sent; ``log.live_rate`` paces a simulation to that many simulated seconds per wall-clock second
 (inf: as fast as it runs). A run through a hardware link is paced by the device already: its view never sleeps
-and never blocks (the server queues each client's messages, dropping the oldest when a client falls behind).
+and never blocks its loop (:class:`_Sender`: the records queue, a thread of the view encodes and sends them, the
+oldest dropped when it falls behind; the server queues each client's messages alike).
 """
 
 from __future__ import annotations
 
 import math
+import sys
 import threading
 import time
+from collections import deque
+from collections.abc import Callable
 from typing import Any
 
 import numpy as np
@@ -25,6 +29,52 @@ from vafts_cosim.log.writer import McapLog
 BACKLOG = 16384
 #: seconds the server stays up after the run's last record, so that the queued messages reach the clients
 LINGER = 0.5
+#: blocks of records a run through a hardware link queues for the view's thread before the oldest are dropped
+QUEUE = 4096
+#: how often the view's thread looks for queued records [s]
+POLL = 0.005
+#: the interpreter's thread switch interval while the view's thread runs [s]: a loop thread back from its C step
+#: waits at most this long for the interpreter lock the view's thread holds (Python's default is 5 ms, a slot)
+SWITCH = 1e-4
+
+
+class _Sender:
+    """The view's records off the run's thread (a run through a hardware link, whose loop must not wait on the
+    view): :meth:`put` appends the block to a bounded deque (no lock, never blocks; when full, the oldest block
+    is dropped), and a thread of its own takes the blocks every :data:`POLL` s and sends them."""
+
+    def __init__(self, send: Callable[[np.ndarray, np.ndarray], None]) -> None:
+        self.send, self.queue = send, deque(maxlen=QUEUE)
+        self.put_records = self.sent_records = 0
+        self.closing = False
+        self.interval = sys.getswitchinterval()
+        sys.setswitchinterval(SWITCH)
+        self.thread = threading.Thread(target=self._run, name="vafts-live-view", daemon=True)
+        self.thread.start()
+
+    def put(self, ks: np.ndarray, rows: np.ndarray) -> None:
+        """Queue copies of the records (the caller reuses its buffers)."""
+        self.queue.append((ks.copy(), rows.copy()))
+        self.put_records += len(ks)
+
+    def _run(self) -> None:
+        """Send the queued blocks in order until :meth:`close` and the queue is empty."""
+        while True:
+            closing = self.closing
+            while self.queue:
+                ks, rows = self.queue.popleft()
+                self.send(ks, rows)
+                self.sent_records += len(ks)
+            if closing:
+                return
+            time.sleep(POLL)
+
+    def close(self) -> int:
+        """Send what is queued, stop the thread; the records dropped (the view's thread fell behind)."""
+        self.closing = True
+        self.thread.join()
+        sys.setswitchinterval(self.interval)
+        return self.put_records - self.sent_records
 
 
 class _Subscriptions:
@@ -97,7 +147,8 @@ class LiveView:
             message_backlog_size=BACKLOG,
         )
         self.start: float | None = None
-        self.sent = 0
+        self.sent = self.dropped = 0
+        self.sender = _Sender(self._send) if paced_elsewhere else None
 
     def wait_for_client(self, seconds: float) -> bool:
         """Wait up to ``seconds`` (log.live_wait) for a client subscribed to every channel; True if one is."""
@@ -118,11 +169,19 @@ class LiveView:
         self.urdf.log(data, log_time=0)
 
     def write(self, ks: np.ndarray, rows: np.ndarray, last: bool = False) -> None:
-        """Send the records (the run decimates them: vafts_cosim.run.Decimate), paced to ``rate``."""
-        if self.start is None:
-            self.start = time.monotonic()
+        """Send the records (the run decimates them: vafts_cosim.run.Decimate), paced to ``rate``; a run through a
+        hardware link only queues them for the view's thread."""
         if not len(ks):
             return
+        if self.sender is not None:
+            self.sender.put(ks, rows)
+        else:
+            self._send(ks, rows)
+
+    def _send(self, ks: np.ndarray, rows: np.ndarray) -> None:
+        """Encode the records and hand their messages to the server, each at its time of ``rate``."""
+        if self.start is None:
+            self.start = time.monotonic()
         ns, messages = self.log.ros2_messages(ks, rows)
         for i, t in enumerate(ns.tolist()):
             if math.isfinite(self.rate):
@@ -133,13 +192,21 @@ class LiveView:
                 channel.log(data[i], log_time=t)
             self.sent += len(self.channels)
 
+    def counts(self) -> dict[str, int]:
+        """What the view sent and dropped, for summary.json's ``live``: messages sent, records dropped."""
+        return {"messages": self.sent, "records_dropped": self.dropped}
+
     def __enter__(self) -> LiveView:
         return self
 
     def __exit__(self, *exc: object) -> None:
-        """Let the queued messages reach the clients, then stop the server (on every path of the run)."""
-        time.sleep(LINGER)
-        self.server.stop()
+        """Send the queued records, let the messages reach the clients, then stop the server (on every path)."""
+        try:
+            if self.sender is not None:
+                self.dropped = self.sender.close()
+            time.sleep(LINGER)
+        finally:
+            self.server.stop()
 
 
 def _schema(typename: str, definition: str) -> Any:
