@@ -28,7 +28,7 @@ device is held for most of its 1 ms slot, so on a machine whose floor shows stal
 can reach 0 misses; the table prints both.
 
 ``--views off,on`` runs each ``run`` and ``core`` row twice, without and with the live view
-(``log.live=true``, the default ``log.live_every``): a Foxglove WebSocket client of this script (the
+(``log.live=true``, conf's ``log.live_every`` unless ``--live-every``): a Foxglove WebSocket client of this script (the
 ``websockets`` package, as tests/test_live.py) subscribes to every channel before the first step
 (``log.live_wait``) and reads until the run ends; the ``view`` column says how many messages it received
 and the table puts each row with the view beside the row without (the ``link`` host has no log, so no view).
@@ -177,6 +177,7 @@ def run(host: str, loop: str, hog: bool, view: bool, args: argparse.Namespace, w
             cmd = [sys.executable, "-m", "vafts_cosim", *SCENARIO, "engine=master", "graph=hil", *overrides]
             cmd += [f"engine.compiled={host == 'core'}", f"sim.duration={args.duration}"]
             cmd += [f"hydra.run.dir={work / 'run'}", *(VIEW if view else [])]
+            cmd += [f"log.live_every={args.live_every}"] if view and args.live_every else []
         stdout, stderr = work / "stdout.txt", work / "stderr.txt"
         env = {**os.environ, "PYTHONUNBUFFERED": "1"}  # the live view's address reaches the file at once
         with stdout.open("w") as out_file, stderr.open("w") as err_file:
@@ -357,6 +358,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     ap.add_argument("--loops", default="python,c", help="comma-separated link.loop values (default python,c)")
     ap.add_argument("--loads", default="idle,hog", help="comma-separated: idle, hog (default both)")
     ap.add_argument("--views", default="off", help="comma-separated: off, on (the live view; default off)")
+    ap.add_argument("--live-every", type=int, default=None, help="log.live_every of the view rows (default: conf's)")
     ap.add_argument("--host-cpu", type=int, default=0)
     ap.add_argument("--device-cpu", type=int, default=1)
     ap.add_argument("--hog-cpu", type=int, default=1, help="the core the CPU hog spins on (default 1)")

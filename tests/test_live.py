@@ -158,6 +158,8 @@ def test_a_hil_run_with_the_view_on_is_paced_by_its_device_and_loses_no_record(t
     assert summary["wall_time_s"] < 6.0
     joint = next(c for c, ch in channels.items() if ch["topic"] == "/joint_states")
     assert len(got[joint]) == summary["steps"] + 1  # every record, t = 0 .. 2 s
+    records = sum(len(v) for c, v in got.items() if channels[c]["topic"] != "/robot_description")
+    assert summary["live"] == {"messages": records, "records_dropped": 0}  # what the view says it sent, and no drop
 
 
 def test_a_hil_runs_view_queues_and_drops_and_never_waits_on_a_stalled_sender(tmp_path):

@@ -29,6 +29,8 @@ from vafts_cosim.log.writer import McapLog
 BACKLOG = 16384
 #: seconds the server stays up after the run's last record, so that the queued messages reach the clients
 LINGER = 0.5
+#: seconds without a new subscription after which a client that subscribed to some channels is taken as ready
+SETTLE = 1.0
 #: blocks of records a run through a hardware link queues for the view's thread before the oldest are dropped
 QUEUE = 4096
 #: how often the view's thread looks for queued records [s]
@@ -83,12 +85,16 @@ class _Subscriptions:
     def __init__(self, topics: int, on_description: Any) -> None:
         self.topics, self.on_description = topics, on_description
         self.seen: dict[int, set[int]] = {}
-        self.complete = threading.Event()
+        self.complete, self.first = threading.Event(), threading.Event()
+        self.last = 0.0
 
     def on_subscribe(self, client: Any, channel: Any) -> None:
-        """Note the subscription; a client subscribed to every channel sets :attr:`complete`."""
+        """Note the subscription (:attr:`first`, :attr:`last`); a client subscribed to every channel sets
+        :attr:`complete`."""
         channels = self.seen.setdefault(client.id, set())
         channels.add(channel.id)
+        self.last = time.monotonic()
+        self.first.set()
         if channel.topic == "/robot_description":
             self.on_description()
         if len(channels) >= self.topics:
@@ -151,8 +157,17 @@ class LiveView:
         self.sender = _Sender(self._send) if paced_elsewhere else None
 
     def wait_for_client(self, seconds: float) -> bool:
-        """Wait up to ``seconds`` (log.live_wait) for a client subscribed to every channel; True if one is."""
-        return self.subscriptions.complete.wait(seconds)
+        """Wait up to ``seconds`` (log.live_wait) for a client: subscribed to every channel, or to those it shows
+        (an app subscribes to its panels' topics only) with no new subscription for :data:`SETTLE` s; True if one is."""
+        end = time.monotonic() + seconds
+        subs = self.subscriptions
+        if not subs.first.wait(seconds):
+            return False
+        while not subs.complete.is_set() and time.monotonic() - subs.last < SETTLE:
+            left = min(SETTLE - (time.monotonic() - subs.last), end - time.monotonic())
+            if left <= 0 or subs.complete.wait(left):
+                break
+        return True
 
     @property
     def port(self) -> int:
@@ -190,6 +205,7 @@ class LiveView:
                     time.sleep(ahead)
             for channel, data in zip(self.channels, messages, strict=True):
                 channel.log(data[i], log_time=t)
+            self.server.broadcast_time(t)  # the app's current time (Capability.Time): plots follow the run
             self.sent += len(self.channels)
 
     def counts(self) -> dict[str, int]:
