@@ -196,3 +196,41 @@ def test_a_hil_runs_view_queues_and_drops_and_never_waits_on_a_stalled_sender(tm
     log.close()
     assert view.counts()["records_dropped"] == extra
     assert sent == [0, *range(extra + 1, live_mod.QUEUE + extra + 1)]  # the oldest queued were dropped, in order
+
+
+@pytest.mark.slow
+def test_log_live_wait_takes_an_app_that_subscribes_to_some_channels_only(tmp_path):
+    """An app subscribes to its panels' topics, not to every channel: the wait ends SETTLE s after its last
+    subscription, not at log.live_wait; without any client it ends at log.live_wait, saying so."""
+    import threading
+
+    from vafts_cosim.config.compose import load_config
+    from vafts_cosim.engines.select import make_engine
+    from vafts_cosim.log import McapLog
+    from vafts_cosim.log import live as live_mod
+
+    log = McapLog(tmp_path / "x.mcap", make_engine(load_config([])).signals, 1e-3, "ros2", None)
+    with live_mod.LiveView(log, host="127.0.0.1", port=0, rate=1.0) as view:
+        assert not view.wait_for_client(0.2)  # nobody there
+        done = threading.Event()
+
+        def app() -> None:  # subscribes to /joint_states only, then stays connected until the wait has ended
+            with connect(f"ws://127.0.0.1:{view.port}", subprotocols=[SUBPROTOCOL], open_timeout=30) as ws:
+                channels: list[dict] = []
+                while not channels:
+                    msg = json.loads(ws.recv(timeout=30))
+                    channels = msg.get("channels", []) if msg["op"] == "advertise" else []
+                joint = next(c["id"] for c in channels if c["topic"] == "/joint_states")
+                ws.send(json.dumps({"op": "subscribe", "subscriptions": [{"id": 0, "channelId": joint}]}))
+                done.wait(60)
+
+        client = threading.Thread(target=app)
+        client.start()
+        try:
+            ready = view.wait_for_client(60)
+            assert ready and view.subscriptions.first.is_set() and not view.subscriptions.complete.is_set()
+            assert live_mod.time.monotonic() - view.subscriptions.last >= live_mod.SETTLE
+        finally:
+            done.set()
+            client.join()
+    log.close()

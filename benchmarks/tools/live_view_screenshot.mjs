@@ -121,7 +121,8 @@ async function main() {
   const opts = options(process.argv.slice(2));
   const server = await serve(path.resolve(opts.app));
   const [run, url] = await startRun(opts.sim);
-  const appUrl = `http://127.0.0.1:${server.address().port}/?ds=foxglove-websocket&ds.url=${encodeURIComponent(url)}`;
+  const appBase = `http://127.0.0.1:${server.address().port}/`;
+  const appUrl = `${appBase}?ds=foxglove-websocket&ds.url=${encodeURIComponent(url)}`;
   const browser = await puppeteer.launch({
     executablePath: opts.chromium, headless: true,
     args: ["--no-sandbox", "--use-gl=angle", "--use-angle=swiftshader", "--enable-unsafe-swiftshader",
@@ -131,8 +132,13 @@ async function main() {
   try {
     const page = await browser.newPage();
     page.on("console", (m) => m.type() === "error" && console.error(`app: ${m.text()}`));
-    await page.goto(appUrl, { waitUntil: "networkidle2", timeout: 120000 });
+    // the layout first (the app keeps it as its current one), then the connection: the run starts at t = 0 once
+    // the layout's panels have subscribed
+    await page.goto(appBase, { waitUntil: "networkidle2", timeout: 120000 });
+    await page.keyboard.press("Escape"); // the "open a data source" dialog, if the app shows one
     await importLayout(page, opts.layout);
+    await new Promise((r) => setTimeout(r, 2000)); // the layout is stored
+    await page.goto(appUrl, { waitUntil: "networkidle2", timeout: 120000 });
     await new Promise((r) => setTimeout(r, opts.seconds * 1000));
     const png = await page.screenshot({ encoding: "base64" });
     writeFileSync(opts.out, Buffer.from(png, "base64"));
