@@ -34,6 +34,7 @@ from vafts_cosim.engines.python import PythonLoop, RecordSink
 from vafts_cosim.engines.select import Engine, make_engine
 from vafts_cosim.errors import ConfigError, LogWriteError
 from vafts_cosim.graph.names import elements
+from vafts_cosim.hil.realtime import RealtimeSection
 from vafts_cosim.interrupts import StopRequest, begin, handling, interrupt
 from vafts_cosim.log import ros2
 from vafts_cosim.log.writer import McapLog
@@ -234,16 +235,27 @@ def live_view(cfg: DictConfig, log: McapLog, engine: Engine) -> LiveView | None:
 
     executor = engine.executor
     components = executor.components if isinstance(executor, PythonLoop | CompiledLoop) else []
+    links = [c for c in components if isinstance(c, HardwareLink)]
     view = LiveView(
         log,
         host=str(cfg.log.live_host),
         port=int(cfg.log.live_port),
         rate=float(cfg.log.live_rate),
-        paced_elsewhere=any(isinstance(c, HardwareLink) for c in components),
+        paced_elsewhere=bool(links),
+        section=_below(next((c.realtime for c in links if getattr(c, "realtime", None) is not None), None)),
     )
     console.say(f"vafts-sim: live view on ws://{cfg.log.live_host}:{view.port} (Foxglove: open a connection there)")
     view.wait_for_client(float(cfg.log.live_wait))
     return view
+
+
+def _below(loop: RealtimeSection | None) -> RealtimeSection | None:
+    """The live view thread's section in a run through a hardware link: SCHED_FIFO one below the loop's, on its
+    CPUs. There no process of normal priority preempts it while it holds the interpreter lock, which the loop, back
+    from a C step, waits for: it gives the lock up within the switch interval (vafts_cosim.log.live.SWITCH)."""
+    if loop is None or loop.priority < 2:
+        return None
+    return RealtimeSection(loop.priority - 1, loop.cpus, "the live view (below link.priority)")
 
 
 def link_timing(engine: Engine) -> dict[str, dict[str, Any]]:

@@ -12,6 +12,7 @@ oldest dropped when it falls behind; the server queues each client's messages al
 
 from __future__ import annotations
 
+import contextlib
 import math
 import sys
 import threading
@@ -45,8 +46,10 @@ class _Sender:
     view): :meth:`put` appends the block to a bounded deque (no lock, never blocks; when full, the oldest block
     is dropped), and a thread of its own takes the blocks every :data:`POLL` s and sends them."""
 
-    def __init__(self, send: Callable[[np.ndarray, np.ndarray], None]) -> None:
-        self.send, self.queue = send, deque(maxlen=QUEUE)
+    def __init__(
+        self, send: Callable[[np.ndarray, np.ndarray], None], realtime: contextlib.AbstractContextManager[Any] | None
+    ) -> None:
+        self.send, self.queue, self.realtime = send, deque(maxlen=QUEUE), realtime
         self.put_records = self.sent_records = 0
         self.closing = False
         self.interval = sys.getswitchinterval()
@@ -60,7 +63,12 @@ class _Sender:
         self.put_records += len(ks)
 
     def _run(self) -> None:
-        """Send the queued blocks in order until :meth:`close` and the queue is empty."""
+        """Send the queued blocks in order until :meth:`close` and the queue is empty (in :attr:`realtime`)."""
+        with self.realtime or contextlib.nullcontext():
+            self._drain()
+
+    def _drain(self) -> None:
+        """The loop of :meth:`_run`."""
         while True:
             closing = self.closing
             while self.queue:
@@ -116,7 +124,10 @@ class LiveView:
         port: int,
         rate: float,
         paced_elsewhere: bool = False,
+        section: contextlib.AbstractContextManager[Any] | None = None,
     ) -> None:
+        """``paced_elsewhere``: a run through a hardware link; the view's thread runs inside ``section`` (the run's
+        choice: SCHED_FIFO just below the loop's, on its CPUs, vafts_cosim.run.live_view)."""
         try:
             import foxglove
             from foxglove.channel import Channel
@@ -154,7 +165,7 @@ class LiveView:
         )
         self.start: float | None = None
         self.sent = self.dropped = 0
-        self.sender = _Sender(self._send) if paced_elsewhere else None
+        self.sender = _Sender(self._send, section) if paced_elsewhere else None
 
     def wait_for_client(self, seconds: float) -> bool:
         """Wait up to ``seconds`` (log.live_wait) for a client: subscribed to every channel, or to those it shows
