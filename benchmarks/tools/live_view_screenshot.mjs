@@ -8,6 +8,8 @@
 //   NODE_PATH=/tmp/driver/node_modules node benchmarks/tools/live_view_screenshot.mjs \
 //     --app /path/to/lichtblick/web/.webpack [--chromium /usr/bin/chromium] [--out docs/live-view.png] \
 //     [--seconds 8] -- scenario=collision outer_loop=vac sim.duration=30
+// The app must offer the `foxglove.sdk.v1` subprotocol (Lichtblick >= 1.20.0; docs/live-view.png was taken with
+// Lichtblick 1.19.12 patched with its commit f798c47 and @foxglove/ws-protocol 0.8.0, see docs/master.md).
 // The arguments after `--` go to `vafts-sim` (started here, as `.venv/bin/vafts-sim` or $VAFTS_SIM, with
 // log.live=true log.live_port=0 log.live_wait=120: the run waits for the app to subscribe).
 // Exit 0 when every panel shows data; 1, naming the panels that do not, otherwise.
@@ -84,7 +86,7 @@ async function importLayout(page, layout) {
 }
 
 /** Pixels of each panel of the layout that show its data, counted in the screenshot (decoded by the page): a Plot's
- * lines in the colours its paths give, the 3D panel's URDF forearm (orange, hue 12-35 deg: not an axis, not the grid). */
+ * lines in the hues of the colours its paths give, the 3D panel's URDF forearm (orange). */
 async function dataPixels(page, png, layout) {
   return page.evaluate(async (png, panels) => {
     const img = new Image();
@@ -96,21 +98,26 @@ async function dataPixels(page, png, layout) {
     ctx.drawImage(img, 0, 0);
     const scale = img.width / window.innerWidth;
     const hex = (c) => [1, 3, 5].map((i) => parseInt(c.slice(i, i + 2), 16));
-    const orange = (r, g, b) => {
-      const max = Math.max(r, g, b), min = Math.min(r, g, b);
-      if (max < 80 || max - min < 0.4 * max || max !== r) return false;
-      const hue = (60 * (g - b)) / (max - min);
-      return hue >= 12 && hue <= 35;
+    // hue [deg] of a saturated pixel (null for greys, the background, the grid's and axes' labels)
+    const hue = (r, g, b) => {
+      const max = Math.max(r, g, b), min = Math.min(r, g, b), d = max - min;
+      if (max < 40 || d < 0.35 * max) return null;
+      const h = max === r ? (g - b) / d : max === g ? 2 + (b - r) / d : 4 + (r - g) / d;
+      return (60 * h + 360) % 360;
     };
+    const near = (h, target, width) => h !== null && Math.min(Math.abs(h - target), 360 - Math.abs(h - target)) <= width;
+    const ORANGE = 23; // the URDF forearm's "0.8 0.4 0.2": not an axis (red 0, green 120, blue 240), not the grid
     const counts = {};
     for (const el of document.querySelectorAll("[data-testid^='panel-mouseenter-container']")) {
       const id = el.dataset.testid.split(" ")[1];
       const r = el.getBoundingClientRect();
       const data = ctx.getImageData(r.x * scale, r.y * scale, r.width * scale, r.height * scale).data;
-      const colours = (panels[id]?.paths ?? []).map((p) => hex(p.color));
-      const near = (i) => colours.some(([R, G, B]) => Math.abs(data[i] - R) + Math.abs(data[i + 1] - G) + Math.abs(data[i + 2] - B) < 40);
+      const hues = id.startsWith("3D") ? [ORANGE] : (panels[id]?.paths ?? []).map((p) => hue(...hex(p.color)));
       let n = 0;
-      for (let i = 0; i < data.length; i += 4) n += id.startsWith("3D") ? orange(data[i], data[i + 1], data[i + 2]) : near(i);
+      for (let i = 0; i < data.length; i += 4) {
+        const h = hue(data[i], data[i + 1], data[i + 2]);
+        n += hues.some((t) => near(h, t, 10));
+      }
       counts[id] = n;
     }
     return counts;
@@ -138,7 +145,7 @@ async function main() {
     await page.keyboard.press("Escape"); // the "open a data source" dialog, if the app shows one
     await importLayout(page, opts.layout);
     await new Promise((r) => setTimeout(r, 2000)); // the layout is stored
-    await page.goto(appUrl, { waitUntil: "networkidle2", timeout: 120000 });
+    await page.goto(appUrl, { waitUntil: "load", timeout: 120000 });
     await new Promise((r) => setTimeout(r, opts.seconds * 1000));
     const png = await page.screenshot({ encoding: "base64" });
     writeFileSync(opts.out, Buffer.from(png, "base64"));
