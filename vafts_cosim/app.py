@@ -245,7 +245,9 @@ def lane_sweep(cfg: DictConfig, out_dir: Path, multirun: bool) -> None:
     from vafts_cosim.experiments.sweep import result_line, run_sweep
 
     try:
-        summary = run_sweep(cfg, out_dir, quiet=multirun)
+        hc = HydraConfig.get()
+        swept = swept_keys(Path(hc.sweep.dir) / "multirun.yaml") if multirun else []
+        summary = run_sweep(cfg, out_dir, quiet=multirun, overrides=list(hc.overrides.task), swept=swept)
     except (ConfigError, RunDirError) as exc:
         not_run(exc, multirun)
         return

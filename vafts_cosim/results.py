@@ -4,3 +4,7 @@
 TABLE = "fixed_time.csv"
 #: the classes of a sample, in the order the report lists them
 CLASSES = ("model_invalid", "step_unstable", "settled", "not_settled_by_horizon")
+#: the result table of ``experiment=sweep``, one row per lane
+SWEEP_TABLE = "sweep.csv"
+#: the sub-directory of a sweep's run directory that holds its recorded lanes, one run directory per lane position
+LANES_DIR = "lanes"

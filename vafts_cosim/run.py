@@ -34,6 +34,7 @@ from vafts_cosim.engines.python import PythonLoop, RecordSink
 from vafts_cosim.engines.select import Engine, make_engine
 from vafts_cosim.errors import ConfigError, LogWriteError
 from vafts_cosim.graph.names import elements
+from vafts_cosim.graph.spec import graph_spec
 from vafts_cosim.interrupts import StopRequest, begin, handling, interrupt
 from vafts_cosim.log import ros2
 from vafts_cosim.log.writer import McapLog
@@ -346,6 +347,40 @@ def _ended(summary: dict[str, Any], steps: int, step: float, start: float, metri
     }
 
 
+def open_log(
+    cfg: DictConfig, out_dir: Path, signals: tuple[str, ...], files: tuple[str, ...], overrides: list[str]
+) -> tuple[McapLog, Metrics]:
+    """A run's ``run.mcap`` (ROS 2 channels of ``signals``, the ``run`` metadata record) and the metrics of its
+    records: what every run writes, whichever executor computes the records."""
+    step = float(cfg.sim.step)
+    log = McapLog(out_dir / "run.mcap", signals, step, cfg.log.encoding.name, ros2.Robot.of(cfg))
+    log.add_metadata("run", run_metadata(cfg, files) | {"overrides": overrides})
+    contact = cfg.scenario.contact
+    normal = list(contact.normal) if contact.enabled else None
+    return log, Metrics(signals, step, _t_max(cfg) if "controller" in our_blocks(cfg) else None, normal)
+
+
+class RecordedRun:
+    """A run whose records another executor computes (a recorded lane of the ensemble), written as a single run
+    writes it: ``run.mcap`` on ``log.every``'s grid (and rosbag2's metadata.yaml), the metrics of every record
+    in the ``summary`` record and ``summary.json``. ``sink`` takes the records; :meth:`close` says how it ended."""
+
+    def __init__(self, cfg: DictConfig, out_dir: Path, overrides: list[str], swept: list[str]) -> None:
+        self.cfg, self.out_dir, self.start = cfg, out_dir, time.perf_counter()
+        self.summary = _first_summary(cfg, overrides, swept)
+        self.summary["steps_total"] = round(float(cfg.sim.duration) / float(cfg.sim.step))
+        out_dir.mkdir(parents=True, exist_ok=True)
+        self.log, self.metrics = open_log(cfg, out_dir, graph_spec(cfg).signals, (), overrides)
+        self.sink = Tee(Decimate(self.log, int(cfg.log.every)), self.metrics)
+
+    def close(self, status: str, message: str, steps: int) -> dict[str, Any]:
+        """Finish the log and write summary.json with the run's status, message and steps; the summary."""
+        self.summary |= {"status": status, "message": message, "steps": steps}
+        _ended(self.summary, steps, float(self.cfg.sim.step), self.start, self.metrics)
+        finish(self.cfg, self.log, self.summary, self.out_dir)
+        return self.summary
+
+
 def _run(cfg: DictConfig, out_dir: Path, quiet: bool, overrides: list[str], swept: list[str]) -> dict[str, Any]:
     """:func:`run_experiment` in a directory this process holds."""
     begin()
@@ -360,13 +395,8 @@ def _run(cfg: DictConfig, out_dir: Path, quiet: bool, overrides: list[str], swep
             validate(cfg)
             n_steps = summary["steps_total"] = round(duration / step)
             engine = make_engine(cfg)
-            robot = ros2.Robot.of(cfg)
-            log = McapLog(out_dir / "run.mcap", engine.signals, step, cfg.log.encoding.name, robot)
-            log.add_metadata("run", run_metadata(cfg, engine.files) | {"overrides": overrides})
+            log, metrics = open_log(cfg, out_dir, engine.signals, engine.files, overrides)
             preflight(cfg, engine, log, n_steps, out_dir)
-            contact = cfg.scenario.contact
-            normal = list(contact.normal) if contact.enabled else None
-            metrics = Metrics(engine.signals, step, _t_max(cfg) if "controller" in our_blocks(cfg) else None, normal)
             bar = console.progress(
                 n_steps,
                 "step",

@@ -24,6 +24,7 @@ import yaml
 from omegaconf import DictConfig, OmegaConf
 
 from vafts_cosim.log import LogContents, Truncation, load_log
+from vafts_cosim.results import LANES_DIR, SWEEP_TABLE
 from vafts_cosim.results import TABLE as EXPERIMENT_TABLE
 from vafts_cosim.rundir import holder
 
@@ -208,8 +209,9 @@ class Run:
 
     @property
     def sweep_member(self) -> bool:
-        """True for a job of a Hydra multirun (its directory's parent holds multirun.yaml)."""
-        return (self.directory.parent / SWEEP_MARKER).is_file()
+        """True for a job of a Hydra multirun (its directory's parent holds multirun.yaml) and for a recorded lane
+        of an ``experiment=sweep`` (``<sweep>/lanes/<i>``)."""
+        return (self.directory.parent / SWEEP_MARKER).is_file() or is_lane(self.directory)
 
     @property
     def own_figures(self) -> bool:
@@ -437,6 +439,40 @@ def find_run_dirs(root: Path) -> Iterator[Path]:
                 yield Path(here)
 
 
+def is_lane(directory: Path) -> bool:
+    """Whether ``directory`` is a recorded lane of an ``experiment=sweep`` run (``<sweep>/lanes/<i>``)."""
+    return directory.parent.name == LANES_DIR and (directory.parent.parent / SWEEP_TABLE).is_file()
+
+
+def recorded_lanes(sweep: Path) -> list[Path]:
+    """The run directories of a sweep's recorded lanes, by lane position."""
+    lanes = sweep / LANES_DIR
+    found = [d for d in lanes.iterdir() if d.is_dir() and d.name.isdigit()] if lanes.is_dir() else []
+    return sorted(found, key=lambda d: int(d.name))
+
+
+def lane_table(sweep: Path) -> tuple[list[Path], list[Skipped]]:
+    """A sweep's recorded lanes (each read as a run), and its lanes the table alone has: each lane that did not
+    end ``ok`` as the skipped run it is, the others that were not recorded in one line."""
+    path = sweep / SWEEP_TABLE
+    try:
+        table = pd.read_csv(path, usecols=["status", "message"], keep_default_na=False)
+    except (OSError, ValueError, pd.errors.ParserError) as exc:
+        return [], [Skipped(path, "unreadable", f"{type(exc).__name__}: {exc}")]
+    lanes = recorded_lanes(sweep)
+    recorded = {int(d.name) for d in lanes}
+    failed = [
+        Skipped(path, f"run {row.status}", f"lane {i}: {row.message}")
+        for i, row in enumerate(table.itertuples())
+        if row.status not in USABLE_STATUSES and i not in recorded
+    ]
+    rest = sum(1 for i, s in enumerate(table["status"]) if s in USABLE_STATUSES and i not in recorded)
+    if rest:
+        detail = f"{rest} of {len(table)} lanes ended ok without a log (experiment.record): metrics in the table only"
+        failed.append(Skipped(path, "not recorded", detail))
+    return lanes, failed
+
+
 def _base_name(run: Run) -> str:
     """``scenario_law[_outerloop]``: the run's name before it is made unique."""
     return "_".join([run.scenario, run.law] + ([run.outer_loop] if run.outer_loop != "none" else []))
@@ -474,8 +510,13 @@ def load_runs(root: Path, salvage: bool = False) -> tuple[list[Run], list[Skippe
     for directory in find_run_dirs(root):
         if (directory / EXPERIMENT_TABLE).is_file():
             continue  # an experiment=fixed_time directory (vafts_cosim.analysis.fixed_time reads it)
-        loaded = load_run(directory, salvage)
-        (runs if isinstance(loaded, Run) else skipped).append(loaded)
+        lanes = [directory]
+        if (directory / SWEEP_TABLE).is_file():  # an experiment=sweep directory: its recorded lanes are its runs
+            lanes, table_only = lane_table(directory)
+            skipped += table_only
+        for lane in lanes:
+            loaded = load_run(lane, salvage)
+            (runs if isinstance(loaded, Run) else skipped).append(loaded)
     runs, copies = _copies(runs)
     skipped += copies
     swept = swept_keys(runs)

@@ -494,6 +494,8 @@ class ExperimentConfig:
     axes: list[str] = field(default_factory=list)
     # experiment=sweep: max and mean |e| over the records with t >= after [s]
     after: float = num("[0, inf)", default=0.0)
+    # experiment=sweep: the lane positions whose runs are logged (lanes/<i>/run.mcap), a list or `all`
+    record: Any = field(default_factory=list)
     after_t_max: float = num("[1, inf)", why="D29: a settling after T_max must be seen")
     halvings: int = num("[0, inf)", why="D29: reruns down to sim.step / 2^halvings")
     shards: int = num("[1, inf)")

@@ -25,7 +25,7 @@ import os
 import re
 from collections.abc import Callable, Mapping, Sequence
 from concurrent.futures import ProcessPoolExecutor, as_completed
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from multiprocessing import get_context
 from pathlib import Path
 from typing import Any
@@ -803,7 +803,8 @@ def run_lanes(
     ``max_abs_tau_j``, ``tv_tau_per_s``, ``at_limit_fraction``, the collision metrics of
     vafts_cosim.observers.contact where the graph has a wall, and ``min_<block>.<invariant>_<i>`` (the smallest
     check value after any step). ``record_lanes``: lane position -> a sink that receives every record of that
-    lane (vafts_cosim.run.Decimate for a log); those lanes run in this process. ``progress(n)``: n more lanes
+    lane (vafts_cosim.run.Decimate for a log); those lanes run in this process as scalar lanes (width 1, whatever
+    the plan's: their records are ``engine=native``'s bit for bit). ``progress(n)``: n more lanes
     finished. ``options``: default ``Options.of(cfg)`` (``cfg.ensemble``: width, backend, workers).
     """
     options = options or Options.of(cfg)
@@ -919,8 +920,8 @@ def run_plan(
     recorded = np.array(sorted(sinks), dtype=np.intp)
     rest = np.setdiff1d(np.arange(n), recorded)
     out: list[tuple[int, dict[str, Any]]] = []
-    if recorded.size:
-        out += run_shard(plan.shard(recorded), sinks, progress)[0]
+    if recorded.size:  # scalar lanes: a record is its single run's, bit for bit, whatever the plan's width
+        out += run_shard(replace(plan.shard(recorded), width=1), sinks, progress)[0]
     if not rest.size:
         return out
     if plan.options.backend == "ray":

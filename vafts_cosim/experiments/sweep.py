@@ -6,7 +6,9 @@ override parser: ``kp=8,10,12`` or ``kp=range(8,13,2)`` (a grid axis), ``kp=inte
 The lanes are every combination of the grid axes, crossed with ``experiment.samples`` points of the sampled
 axes (``experiment.sampler.kind`` and ``seed``: uniform, Sobol or Latin hypercube over their intervals).
 Keys that change the graph's structure are refused with a pointer to Hydra's multirun, which runs those.
-Results: ``sweep.csv`` (one row per lane: its values, status, message and metrics) and ``summary.json``.
+Results: ``sweep.csv`` (one row per lane: its values, status, message and metrics) and ``summary.json``;
+``experiment.record`` (lane positions, or ``all``) logs those lanes as single runs, ``lanes/<i>/`` each
+(``run.mcap`` on ``log.every``'s grid, rosbag2's ``metadata.yaml``, ``summary.json``): what vafts-report reads.
 """
 
 from __future__ import annotations
@@ -14,6 +16,7 @@ from __future__ import annotations
 import itertools
 import json
 import time
+from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
@@ -22,18 +25,20 @@ import pandas as pd
 from hydra.core.override_parser.overrides_parser import OverridesParser
 from hydra.core.override_parser.types import IntervalSweep
 from hydra.errors import HydraException
-from omegaconf import DictConfig
+from omegaconf import DictConfig, OmegaConf
 
 from vafts_cosim import console
-from vafts_cosim.engines.ensemble import MetricSpec, Options, run_config, run_lanes
+from vafts_cosim.engines.ensemble import MetricSpec, Options, check_columns, lane_config, run_config, run_lanes
 from vafts_cosim.engines.simd import width_label
 from vafts_cosim.errors import ConfigError
 from vafts_cosim.experiments.fixed_time.sampler import unit_design
 from vafts_cosim.paper import PAPER_BAND
+from vafts_cosim.results import LANES_DIR, SWEEP_TABLE
+from vafts_cosim.run import RecordedRun, recorded, run_metadata
 from vafts_cosim.rundir import holding
 
-#: the sweep's result table in its run directory
-SWEEP_TABLE = "sweep.csv"
+#: ``experiment.record``: every lane
+ALL = "all"
 
 
 def parse_axis(text: str) -> tuple[str, list[Any] | tuple[float, float]]:
@@ -78,9 +83,72 @@ def sweep_lanes(x: DictConfig) -> pd.DataFrame:
     return pd.DataFrame(rows, columns=[k for k, _ in grid] + [k for k, _ in ranges])
 
 
-def run_sweep(cfg: DictConfig, out_dir: Path, *, quiet: bool = False) -> dict[str, Any]:
-    """Run the sweep of ``cfg`` into ``out_dir`` (sweep.csv, summary.json); returns the summary."""
-    from vafts_cosim.run import recorded, run_metadata
+def record_positions(value: Any, lanes: int) -> list[int]:
+    """The lane positions ``experiment.record`` names (a list of them, or ``all``); one-line ConfigError otherwise."""
+    if isinstance(value, str) and value == ALL:
+        return list(range(lanes))
+    items = list(value) if OmegaConf.is_list(value) or isinstance(value, list | tuple) else [value]
+    for v in items:
+        if isinstance(v, bool) or not isinstance(v, int) or not 0 <= v < lanes:
+            raise ConfigError(
+                f"experiment.record: {v!r} is not a lane position of this sweep (0 to {lanes - 1}, or {ALL})"
+            )
+    if len(set(items)) != len(items):
+        raise ConfigError(f"experiment.record names a lane twice: {list(items)}")
+    return sorted(items)
+
+
+def lane_overrides(overrides: Sequence[str], lane: dict[str, Any]) -> list[str]:
+    """The command line of a lane's single run: the sweep's overrides but the experiment's, then the lane's values."""
+    own = [o for o in overrides if o.lstrip("+~").partition("=")[0].split(".")[0] != "experiment"]
+    return own + [f"{key}={value}" for key, value in lane.items()]
+
+
+def open_records(
+    cfg: DictConfig, lanes: pd.DataFrame, out_dir: Path, overrides: Sequence[str], swept: Sequence[str]
+) -> dict[int, RecordedRun]:
+    """The logs of the lanes ``experiment.record`` names, ``out_dir/lanes/<i>/`` each, as their single runs'."""
+    base = run_config(cfg)
+    check_columns(base, list(lanes.columns))
+    keys = [*swept, *lanes.columns]
+    out = {}
+    rows = lanes.to_dict("records")  # per column its own type (an integer axis stays integer)
+    for i in record_positions(cfg.experiment.record, len(lanes)):
+        lane = {k: _plain(v) for k, v in rows[i].items()}
+        lane_cfg = lane_config(base, lane)
+        out[i] = RecordedRun(lane_cfg, out_dir / LANES_DIR / str(i), lane_overrides(overrides, lane), keys)
+    return out
+
+
+def _plain(value: Any) -> Any:
+    """A lane table's value as Python's number (its override prints as Hydra's would)."""
+    return value.item() if isinstance(value, np.generic) else value
+
+
+def close_records(records: dict[int, RecordedRun], table: pd.DataFrame | None, stopped: BaseException | None) -> None:
+    """Finish each recorded lane's log with its row of ``table``, or (no table) as the run that ``stopped`` ended."""
+    for i, record in records.items():
+        if table is not None:
+            row = table.iloc[i]
+            record.close(str(row.status), str(row.message), int(row.steps))
+        else:
+            status = "interrupted" if isinstance(stopped, KeyboardInterrupt) else "error"
+            record.close(status, f"the sweep stopped: {type(stopped).__name__}: {stopped}", 0)
+
+
+def run_sweep(
+    cfg: DictConfig,
+    out_dir: Path,
+    *,
+    quiet: bool = False,
+    overrides: Sequence[str] = (),
+    swept: Sequence[str] = (),
+) -> dict[str, Any]:
+    """Run the sweep of ``cfg`` into ``out_dir`` (sweep.csv, summary.json, the recorded lanes); returns the summary.
+
+    ``overrides``: the command line that composed ``cfg``, and ``swept``: the keys a multirun sweeps, recorded in
+    each recorded lane's log as a single run records them.
+    """
 
     with holding(out_dir):
         out_dir.mkdir(parents=True, exist_ok=True)
@@ -88,6 +156,7 @@ def run_sweep(cfg: DictConfig, out_dir: Path, *, quiet: bool = False) -> dict[st
         x = cfg.experiment
         options = Options.of(cfg)
         lanes = sweep_lanes(x)
+        records = open_records(cfg, lanes, out_dir, overrides, swept)
         progress = console.progress(
             len(lanes),
             "lane",
@@ -96,14 +165,20 @@ def run_sweep(cfg: DictConfig, out_dir: Path, *, quiet: bool = False) -> dict[st
             every=float(cfg.log.progress_every),
             disable=quiet,
         )
-        with progress:
-            table = run_lanes(
-                run_config(cfg),
-                lanes,
-                metrics=MetricSpec(PAPER_BAND, float(x.after)),
-                progress=progress.update,
-                options=options,
-            )
+        try:
+            with progress:
+                table = run_lanes(
+                    run_config(cfg),
+                    lanes,
+                    metrics=MetricSpec(PAPER_BAND, float(x.after)),
+                    record_lanes={i: r.sink for i, r in records.items()},
+                    progress=progress.update,
+                    options=options,
+                )
+        except BaseException as exc:
+            close_records(records, None, exc)
+            raise
+        close_records(records, table, None)
         table.to_csv(out_dir / SWEEP_TABLE, index=False)
         statuses = {str(k): int(v) for k, v in table["status"].value_counts().items()}
         summary: dict[str, Any] = {
@@ -114,6 +189,7 @@ def run_sweep(cfg: DictConfig, out_dir: Path, *, quiet: bool = False) -> dict[st
             "axes": list(x.axes),
             "statuses": statuses,
             "table": SWEEP_TABLE,
+            "recorded": sorted(records),
             "wall_time_s": time.perf_counter() - start,
         }
         summary["run"] = run_metadata(cfg, ())
