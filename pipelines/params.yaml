@@ -28,13 +28,18 @@ runs:
   worst_case: experiment=worst_case experiment.search.trials=256 controller=aftsmc sim.step=2.0e-05
 # Hydra sweeps (one vafts-sim -m each, into pipelines/runs/<name>): the sensitivity of the emulated robot to the
 # friction level (x the estimate of docs/model.md D19) and to the size of the controller's model error (D24),
-# logged every 5 ms (the report reads 32 logs; the single runs above log every 1 ms tick).
+# logged every 5 ms (the report reads 32 logs; the single runs above log every 1 ms tick). The law changes the graph
+# (a Hydra job each); the friction and the mismatch are lanes of one ensemble sweep per law (experiment=sweep,
+# docs/ensemble.md), every lane recorded (experiment.record=all: lanes/<i>/, each its single run's log bit for bit).
 sweeps:
-  real_robot_sensitivity: scenario=real_robot scenario.name=real_robot_sensitivity outer_loop=none sim.duration=20.0 log.every=5 controller=aftsmc,smc plant.friction.scale=0,1,2,4 controller.model.mismatch.size=0,0.1,0.2,0.3
+  real_robot_sensitivity: scenario=real_robot scenario.name=real_robot_sensitivity outer_loop=none sim.duration=20.0
+    log.every=5 controller=aftsmc,smc experiment=sweep experiment.record=all
+    'experiment.axes=["plant.friction.scale=0,1,2,4","controller.model.mismatch.size=0,0.1,0.2,0.3"]'
   # the collision, VAC and constant admittance: collision_step, the step convergence of the collision metrics;
   # collision_stiffness, collision_damping: the robustness cases, wall stiffness 2000 N/m +-10 % and damping
   # 5 N.s/m +-50 % at 5e-6 s, the step at which REPORT.md reports the collision (its "Step convergence" says
-  # why). log.every=200 logs 5e-6 s runs at 1 ms (the figures); the metrics see every step whatever the log keeps.
+  # why), as ensemble sweeps: a Hydra job per outer loop (a mode of the graph), the wall's values its recorded lanes.
+  # log.every=200 logs 5e-6 s runs at 1 ms (the figures); the metrics see every step whatever the log keeps.
   collision_step: scenario=collision controller=aftsmc sim.duration=3.0 log.every=200 outer_loop=vac,fixed_admittance
     sim.step=4.0e-05,2.0e-05,1.0e-05,5.0e-06
   # the collision at a fixed controller period T = h = 2e-5 s with the plant's RK4 step refined (h/n, n sub-steps);
@@ -42,9 +47,11 @@ sweeps:
   collision_plant_step: scenario=collision controller=aftsmc sim.duration=3.0 log.every=200
     outer_loop=vac,fixed_admittance sim.step=2.0e-05 sim.substeps=2,4,8
   collision_stiffness: scenario=collision controller=aftsmc sim.duration=3.0 log.every=200
-    outer_loop=vac,fixed_admittance sim.step=5.0e-06 scenario.contact.stiffness=1800.0,2200.0
+    outer_loop=vac,fixed_admittance sim.step=5.0e-06 experiment=sweep experiment.record=all
+    'experiment.axes=["scenario.contact.stiffness=1800.0,2200.0"]'
   collision_damping: scenario=collision controller=aftsmc sim.duration=3.0 log.every=200
-    outer_loop=vac,fixed_admittance sim.step=5.0e-06 scenario.contact.damping=2.5,7.5
+    outer_loop=vac,fixed_admittance sim.step=5.0e-06 experiment=sweep experiment.record=all
+    'experiment.axes=["scenario.contact.damping=2.5,7.5"]'
 # the experiments beyond single runs, as their command-line options: the long horizons (stage long_horizon,
 # docs/model.md, Long horizons; the three q3(0) x three steps to divergence or 600 s, each remedy at 2e-5 s) and the
 # gain search on the emulated robot's sensed loop (stage tune@law, D33: the same budget for both laws)

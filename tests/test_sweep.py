@@ -1,17 +1,28 @@
-"""experiment=sweep: axes in Hydra's sweep syntax, the lane table they make, the run through vafts-sim."""
+"""experiment=sweep: axes in Hydra's sweep syntax, the lane table they make, the run through vafts-sim, its recorded
+lanes (each its single run's log) and vafts-report on them."""
 
 from __future__ import annotations
 
 import json
+import re
 import subprocess
 import sys
+from pathlib import Path
 
 import pandas as pd
 import pytest
+import yaml
+from mcap.reader import make_reader
 
+from vafts_cosim.analysis.metrics import analyse
+from vafts_cosim.analysis.real_robot import robot_metrics
+from vafts_cosim.analysis.runs import load_run
 from vafts_cosim.config.compose import load_config
 from vafts_cosim.errors import ConfigError
-from vafts_cosim.experiments.sweep import SWEEP_TABLE, parse_axis, sweep_lanes
+from vafts_cosim.experiments.sweep import lane_overrides, parse_axis, record_positions, sweep_lanes
+from vafts_cosim.results import LANES_DIR, SWEEP_TABLE
+
+BIN = Path(sys.executable).parent
 
 
 def test_an_axis_is_a_grid_or_an_interval_in_hydras_syntax():
@@ -70,3 +81,85 @@ def test_vafts_sim_runs_a_sweep_and_refuses_a_structural_key(tmp_path):
     lines = bad.stderr.strip().splitlines()
     assert bad.returncode != 0 and len(lines) == 1 and "'controller.law' is not a lane key" in lines[0]
     assert "use a Hydra multirun" in lines[0]
+
+
+def test_the_recorded_lanes_are_positions_of_the_sweep_or_all():
+    assert record_positions([], 4) == [] and record_positions("all", 3) == [0, 1, 2]
+    assert record_positions([3, 0], 4) == [0, 3] and record_positions(2, 4) == [2]
+    for bad, said in (([0, 4], "4 is not a lane position of this sweep (0 to 3"), (["x"], "'x' is not a lane")):
+        with pytest.raises(ConfigError, match=re.escape(said)):
+            record_positions(bad, 4)
+    with pytest.raises(ConfigError, match="names a lane twice"):
+        record_positions([1, 1], 4)
+
+
+def test_a_lanes_command_line_is_the_sweeps_without_the_experiment_then_the_lanes_values():
+    sweep = ["scenario=real_robot", "experiment=sweep", "experiment.record=all", "+experiment.x=1", "log.every=5"]
+    lane = lane_overrides(sweep, {"plant.friction.scale": 2, "scenario.q0[2]": 0.5})
+    assert lane == ["scenario=real_robot", "log.every=5", "plant.friction.scale=2", "scenario.q0[2]=0.5"]
+
+
+def messages(path: Path) -> list[tuple[str, int, int, bytes]]:
+    """Every message of an MCAP file: channel topic, log and publish time, serialized data."""
+    with open(path, "rb") as f:
+        return [(c.topic, m.log_time, m.publish_time, m.data) for _, c, m in make_reader(f).iter_messages()]
+
+
+ROBOT = ["scenario=real_robot", "outer_loop=none", "sim.duration=0.3", "log.every=5", "log.reproducible=true"]
+ROBOT_AXES = 'experiment.axes=["plant.friction.scale=0,2","controller.model.mismatch.size=0,0.1"]'
+
+
+@pytest.mark.slow
+def test_a_recorded_lane_is_the_single_native_run_message_for_message_and_vafts_report_reads_it(tmp_path):
+    sweep, single = tmp_path / "sweep", tmp_path / "single"
+    sim = [str(BIN / "vafts-sim"), *ROBOT]
+    args = [*sim, "experiment=sweep", ROBOT_AXES, "experiment.record=[0,3]", f"hydra.run.dir={sweep}"]
+    ran = subprocess.run(args, cwd=tmp_path, capture_output=True, text=True, timeout=300)
+    assert ran.returncode == 0, ran.stderr
+    assert "4 lanes" in ran.stdout and "2 recorded (scalar)" in ran.stdout
+    # lane 3 (friction 2, mismatch 0.1) against engine=native with the same overrides (the width is auto: lanes of
+    # a vector where the CPU has one, the recorded ones scalar)
+    one = [*sim, "engine=native", "plant.friction.scale=2", "controller.model.mismatch.size=0.1"]
+    assert subprocess.run([*one, f"hydra.run.dir={single}"], cwd=tmp_path, capture_output=True).returncode == 0
+    lane = sweep / LANES_DIR / "3"
+    assert sorted(p.name for p in (sweep / LANES_DIR).iterdir()) == ["0", "3"]
+    assert messages(lane / "run.mcap") == messages(single / "run.mcap") and len(messages(single / "run.mcap")) > 100
+    assert yaml.safe_load((lane / "metadata.yaml").read_text()) == yaml.safe_load(
+        (single / "metadata.yaml").read_text()
+    )
+    mine, theirs = (json.loads((d / "summary.json").read_text()) for d in (lane, single))
+    for key in ("status", "message", "steps", "steps_total", "sim_time", "log_messages", "engine", "graph"):
+        assert mine[key] == theirs[key], key
+    assert mine["metrics"]["max_abs_error"] == theirs["metrics"]["max_abs_error"]
+    assert mine["metrics"]["rms_error"] == pytest.approx(theirs["metrics"]["rms_error"], rel=1e-14)
+    assert load_run(lane).config_sha256 == load_run(single).config_sha256  # the same config: counted once
+    # vafts-report on the sweep: its recorded lanes are the sensitivity table's rows, the others one skipped line
+    out = tmp_path / "rep"
+    rep = subprocess.run(
+        [str(BIN / "vafts-report"), str(sweep), "--out", str(out)],
+        cwd=tmp_path,
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
+    assert rep.returncode == 0, rep.stderr
+    assert "not recorded (2 of 4 lanes ended ok without a log" in rep.stdout + rep.stderr
+    rows = pd.read_csv(out / "real_robot_sensitivity.csv")
+    assert rows[["friction_scale", "mismatch_size"]].values.tolist() == [[0.0, 0.0], [2.0, 0.1]]
+    expected = robot_metrics(analyse(load_run(single)).run)
+    got = rows.iloc[1]
+    for key in ("max_abs_error_after_settle", "mean_abs_error_after_settle"):
+        assert got[key] == pytest.approx(expected[key], rel=1e-12, nan_ok=True), key
+    assert "the sensitivity sweep (2 runs)" in (out / "REPORT.md").read_text()
+
+
+@pytest.mark.slow
+def test_a_lane_position_out_of_the_sweep_is_one_line(tmp_path):
+    args = [str(BIN / "vafts-sim"), *ROBOT, "experiment=sweep", ROBOT_AXES, "experiment.record=[1,4]"]
+    bad = subprocess.run(
+        [*args, f"hydra.run.dir={tmp_path / 'bad'}"], cwd=tmp_path, capture_output=True, text=True, timeout=300
+    )
+    lines = bad.stderr.strip().splitlines()
+    assert bad.returncode != 0 and len(lines) == 1, bad.stderr
+    assert "experiment.record: 4 is not a lane position of this sweep (0 to 3, or all)" in lines[0]
+    assert not (tmp_path / "bad" / LANES_DIR).exists()

@@ -22,6 +22,7 @@ from omegaconf import DictConfig
 from tqdm import tqdm
 
 from vafts_cosim.errors import OUTCOME
+from vafts_cosim.results import is_lane
 
 
 def say(line: str, *, failed: bool = False, stderr: bool = False, record: bool = True) -> None:
@@ -104,7 +105,8 @@ class SweepTally(Callback):
 
     def on_multirun_end(self, config: DictConfig, **kwargs: Any) -> None:
         sweep = Path(str(config.hydra.sweep.dir))
-        found = [p for p in sweep.rglob("summary.json") if p.stat().st_mtime >= self.start]
+        # a job's own summaries, not those of an experiment=sweep job's recorded lanes
+        found = [p for p in sweep.rglob("summary.json") if p.stat().st_mtime >= self.start and not is_lane(p.parent)]
         summaries = [json.loads(p.read_text()) for p in sorted(found)]
         # printed only: the parent's file handler, if any, is the last job's app.log
         say(f"vafts-sim: sweep done, {tally(summaries)} -> {sweep}", record=False)

@@ -24,7 +24,7 @@ import yaml
 from omegaconf import DictConfig, OmegaConf
 
 from vafts_cosim.log import LogContents, Truncation, load_log
-from vafts_cosim.results import LANES_DIR, SWEEP_TABLE
+from vafts_cosim.results import LANES_DIR, SWEEP_TABLE, is_lane
 from vafts_cosim.results import TABLE as EXPERIMENT_TABLE
 from vafts_cosim.rundir import holder
 
@@ -437,11 +437,6 @@ def find_run_dirs(root: Path) -> Iterator[Path]:
             if real not in seen:
                 seen.add(real)
                 yield Path(here)
-
-
-def is_lane(directory: Path) -> bool:
-    """Whether ``directory`` is a recorded lane of an ``experiment=sweep`` run (``<sweep>/lanes/<i>``)."""
-    return directory.parent.name == LANES_DIR and (directory.parent.parent / SWEEP_TABLE).is_file()
 
 
 def recorded_lanes(sweep: Path) -> list[Path]:

@@ -59,6 +59,13 @@ def parse_axis(text: str) -> tuple[str, list[Any] | tuple[float, float]]:
 
 def sweep_lanes(x: DictConfig) -> pd.DataFrame:
     """The lane table of a sweep: the grid axes' combinations, each with the sampled axes' points."""
+    rows, columns = lane_rows(x)
+    return pd.DataFrame(rows, columns=columns)
+
+
+def lane_rows(x: DictConfig) -> tuple[list[dict[str, Any]], list[str]]:
+    """The lanes of a sweep, each ``{key: value}`` with the value as its axis gives it (an integer of a grid stays one,
+    as a record's command line prints it), and the keys: the grid axes', then the sampled axes'."""
     axes = [parse_axis(a) for a in x.axes]
     if not axes:
         raise ConfigError(
@@ -76,11 +83,11 @@ def sweep_lanes(x: DictConfig) -> pd.DataFrame:
         lo, hi = np.array([v for _, v in ranges]).T
         points = lo + u * (hi - lo)
     rows = [
-        dict(zip([k for k, _ in grid], c, strict=True)) | dict(zip([k for k, _ in ranges], p, strict=True))
+        dict(zip([k for k, _ in grid], c, strict=True)) | dict(zip([k for k, _ in ranges], p.tolist(), strict=True))
         for c in combos
         for p in points
     ]
-    return pd.DataFrame(rows, columns=[k for k, _ in grid] + [k for k, _ in ranges])
+    return rows, [k for k, _ in grid] + [k for k, _ in ranges]
 
 
 def record_positions(value: Any, lanes: int) -> list[int]:
@@ -105,24 +112,21 @@ def lane_overrides(overrides: Sequence[str], lane: dict[str, Any]) -> list[str]:
 
 
 def open_records(
-    cfg: DictConfig, lanes: pd.DataFrame, out_dir: Path, overrides: Sequence[str], swept: Sequence[str]
+    cfg: DictConfig, lanes: Sequence[dict[str, Any]], out_dir: Path, overrides: Sequence[str], swept: Sequence[str]
 ) -> dict[int, RecordedRun]:
-    """The logs of the lanes ``experiment.record`` names, ``out_dir/lanes/<i>/`` each, as their single runs'."""
+    """The logs of the lanes (:func:`lane_rows`) ``experiment.record`` names, ``out_dir/lanes/<i>/`` each, as their
+    single runs'."""
     base = run_config(cfg)
-    check_columns(base, list(lanes.columns))
-    keys = [*swept, *lanes.columns]
+    positions = record_positions(cfg.experiment.record, len(lanes))
+    if positions:
+        check_columns(base, list(lanes[0]))
     out = {}
-    rows = lanes.to_dict("records")  # per column its own type (an integer axis stays integer)
-    for i in record_positions(cfg.experiment.record, len(lanes)):
-        lane = {k: _plain(v) for k, v in rows[i].items()}
-        lane_cfg = lane_config(base, lane)
-        out[i] = RecordedRun(lane_cfg, out_dir / LANES_DIR / str(i), lane_overrides(overrides, lane), keys)
+    for i in positions:
+        lane, keys = lanes[i], [*swept, *lanes[i]]
+        out[i] = RecordedRun(
+            lane_config(base, lane), out_dir / LANES_DIR / str(i), lane_overrides(overrides, lane), keys
+        )
     return out
-
-
-def _plain(value: Any) -> Any:
-    """A lane table's value as Python's number (its override prints as Hydra's would)."""
-    return value.item() if isinstance(value, np.generic) else value
 
 
 def close_records(records: dict[int, RecordedRun], table: pd.DataFrame | None, stopped: BaseException | None) -> None:
@@ -155,8 +159,9 @@ def run_sweep(
         start = time.perf_counter()
         x = cfg.experiment
         options = Options.of(cfg)
-        lanes = sweep_lanes(x)
-        records = open_records(cfg, lanes, out_dir, overrides, swept)
+        rows, columns = lane_rows(x)
+        lanes = pd.DataFrame(rows, columns=columns)
+        records = open_records(cfg, rows, out_dir, overrides, swept)
         progress = console.progress(
             len(lanes),
             "lane",
@@ -200,7 +205,9 @@ def run_sweep(
 def result_line(summary: dict[str, Any], out_dir: Path, width: int) -> str:
     """One line: the sweep, its lanes per status and its table."""
     parts = ", ".join(f"{k} {v}" for k, v in summary["statuses"].items())
+    recorded = len(summary["recorded"])
+    logs = f", {recorded} recorded (scalar) into {out_dir / LANES_DIR}" if recorded else ""
     return (
-        f"[{summary['status']}] sweep: {summary['lanes']} lanes ({width_label(width)}) in "
+        f"[{summary['status']}] sweep: {summary['lanes']} lanes ({width_label(width)}{logs}) in "
         f"{summary['wall_time_s']:.3g} s; {parts} -> {out_dir / SWEEP_TABLE}"
     )
