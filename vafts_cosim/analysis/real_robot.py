@@ -154,8 +154,8 @@ def sensitivity_table(results: Sequence[RunMetrics]) -> Table:
     ]
     caption = (
         "Sensitivity of the emulated robot (not hardware): joint-3 |e| for t >= "
-        f"{PAPER_ROBOT_SETTLE:g} s per controller, friction level and model-mismatch size (one Hydra sweep; over the "
-        "logged samples of each job)."
+        f"{PAPER_ROBOT_SETTLE:g} s per controller, friction level and model-mismatch size (the runs of one sweep: "
+        "Hydra jobs or an ensemble sweep's recorded lanes; over the logged samples of each)."
     )
     return Table("real_robot_sensitivity", caption, columns, rows)
 

@@ -1,4 +1,5 @@
-"""``vafts-report <run or multirun directory> [--out DIR]``: tables, figures and REPORT.md from run logs.
+"""``vafts-report <run or multirun directory> [--out DIR]``: tables, figures and REPORT.md from run logs (an
+``experiment=sweep`` directory: its recorded lanes, ``lanes/<i>/``, are its runs).
 
 REPORT.md sets the paper's claims beside the numbers of the runs found, each with a verdict that
 is computed from the metrics by the rules below (never written by hand), and lists every file it
@@ -632,8 +633,9 @@ def choices_section(results: Sequence[RunMetrics], band: float) -> str:
             "Real-robot emulation), never on hardware. As Section 6.2 does, they judge the error after "
             f"{PAPER_ROBOT_SETTLE:g} s; "
             "the running mean is the Figs. 20, 22 one, its drift the peak-to-peak over the last "
-            f"{DRIFT_WINDOW:g} s and its trend the least-squares change there. Runs of a Hydra sweep (multirun) of the "
-            "emulated robot go to the sensitivity table and figure only.",
+            f"{DRIFT_WINDOW:g} s and its trend the least-squares change there. Runs of a sweep of the emulated robot "
+            "(the jobs of a Hydra multirun, the recorded lanes of an ensemble sweep) go to the sensitivity table and "
+            "figure only.",
         ]
     )
 
@@ -781,7 +783,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     """Command line: exit 0 when at least one run was analysed, 1 when none could be, 2 for a bad path (also an
     output directory that cannot be written)."""
     parser = argparse.ArgumentParser(prog="vafts-report", description=__doc__.splitlines()[0])
-    parser.add_argument("source", type=Path, help="a run directory of vafts-sim, or a directory of them (multirun)")
+    parser.add_argument(
+        "source", type=Path, help="a run directory of vafts-sim, or a directory of them (multirun, ensemble sweep)"
+    )
     parser.add_argument("--out", type=Path, default=None, help="output directory (default: SOURCE/report)")
     parser.add_argument("--band", type=float, default=PAPER_BAND, help=f"error band [rad] (default {PAPER_BAND:g})")
     parser.add_argument(

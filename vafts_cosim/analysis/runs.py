@@ -1,8 +1,9 @@
 """Find run directories, load their ``run.mcap`` logs, and say why a file cannot be used.
 
 A run directory is what ``vafts-sim`` writes (``run.mcap``, ``summary.json``, ``.hydra/``); a multirun
-directory holds one per job. Everything the analysis needs comes from the log: the channels, the
-resolved config of the ``run`` metadata record and the status of the ``summary`` record (of
+directory holds one per job, an ``experiment=sweep`` directory one per recorded lane (``lanes/<i>/``, beside
+``sweep.csv``, whose other lanes are listed as skipped). Everything the analysis needs comes from the log: the
+channels, the resolved config of the ``run`` metadata record and the status of the ``summary`` record (of
 ``summary.json`` where the log was never finished). A log that was never finished and has no
 ``summary.json`` is of a run that was killed (or is still running); ``salvage`` analyses the complete
 records of such logs and of interrupted runs. Copies of one run (the same config hash) count once.
