@@ -103,6 +103,7 @@ stages:
         - vafts_cosim/engines
         - vafts_cosim/experiments/__init__.py
         - vafts_cosim/experiments/fixed_time
+        - vafts_cosim/experiments/sweep.py
         - vafts_cosim/fmu/__init__.py
         - vafts_cosim/fmu/archive.py
         - vafts_cosim/fmu/catalog.py
@@ -124,6 +125,8 @@ stages:
       outs:
         - pipelines/runs/${key}
 
+  # a Hydra multirun per sweep; the jobs of the sensitivity and robustness sweeps are ensemble sweeps
+  # (experiment=sweep, docs/ensemble.md): runs/<sweep>/<job>/ holds sweep.csv and its recorded lanes, lanes/<i>/
   sweep:
     foreach: ${sweeps}
     do:

@@ -10,17 +10,21 @@ import csv
 import json
 import os
 import re
+import shlex
 import shutil
 import subprocess
 import sys
 from pathlib import Path
 
+import pandas as pd
 import pytest
 import yaml
 
-from vafts_cosim.analysis.pipeline import load_params
-from vafts_cosim.analysis.runs import load_runs
+from vafts_cosim.analysis.pipeline import compose_run, load_params
+from vafts_cosim.analysis.runs import config_sha256, load_runs, resolved_dict
 from vafts_cosim.config.compose import load_config
+from vafts_cosim.experiments.sweep import parse_axis
+from vafts_cosim.results import LANES_DIR, SWEEP_TABLE
 
 #: processes, real time or a long simulation: the slow tier (make test-all)
 pytestmark = pytest.mark.slow
@@ -52,6 +56,7 @@ STAGE_MODULES = {
         "vafts_cosim.run",
         "vafts_cosim.settling",
         "vafts_cosim.experiments.fixed_time.experiment",
+        "vafts_cosim.experiments.sweep",
     ),
     "report": ("vafts_cosim.analysis.report",),
     "long_horizon": ("vafts_cosim.experiments.long_horizon",),
@@ -88,13 +93,13 @@ def _copy_repo(dst: Path) -> None:
     for name, overrides in params["sweeps"].items():
         horizon = next((v for k, v in SHORT.items() if f"scenario={k}" in overrides), SHORT["paper"])
         short = []
-        for o in re.sub(r"sim\.duration=\S+", f"sim.duration={horizon}", overrides).split():
+        for o in shlex.split(re.sub(r"sim\.duration=\S+", f"sim.duration={horizon}", overrides)):
             key, _, values = o.partition("=")
             if key == "sim.step" and "scenario=collision" in overrides:
                 values = "4.0e-05,2.0e-05" if "," in values else "4.0e-05"
-            elif key not in KEEP_ALL:
+            elif key not in KEEP_ALL and not key.startswith("experiment"):  # an ensemble sweep's axes: every lane
                 values = values.split(",")[0]
-            short.append(f"{key}={values}")
+            short.append(shlex.quote(f"{key}={values}"))
         params["sweeps"][name] = " ".join(short)
     # the experiments: one short long run per kind, two trials of the gain search on short cases
     params["experiments"] = {
@@ -152,11 +157,27 @@ def test_first_repro_runs_every_stage_and_writes_the_report(repo):
     assert len(list((root / "reports" / "figures").glob("*.png"))) >= 8 * 4 + 4
     runs, skipped = load_runs(root / "pipelines" / "runs")
     specs = {n: yaml.safe_load((root / "pipelines" / "specs" / f"{n}.yaml").read_text()) for n in sweeps}
-    assert not skipped and len(runs) == len(_logged(root)) + sum(len(s["jobs"]) for s in specs.values())
+    lanes = {  # the ensemble sweeps' jobs: their lane tables (every lane recorded)
+        (n, i): pd.read_csv(root / "pipelines" / "runs" / n / str(i) / SWEEP_TABLE)
+        for n, s in specs.items()
+        for i, job in enumerate(s["jobs"])
+        if job["config"].get("experiment")
+    }
+    jobs = sum(len(s["jobs"]) for s in specs.values()) - len(lanes) + sum(len(t) for t in lanes.values())
+    assert not skipped and len(runs) == len(_logged(root)) + jobs
     for run in runs:
+        if run.sweep_member and run.directory.parent.name == LANES_DIR:
+            job, i = run.directory.parent.parent, int(run.directory.name)
+            spec = specs[job.parent.name]["jobs"][int(job.name)]
+            # the lane's single run: the job's command but its experiment, with the lane's values of its table
+            table = lanes[(job.parent.name, int(job.name))]
+            own = [o for o in shlex.split(spec["command"])[1:] if not o.startswith("experiment")]
+            keys = table.columns[: list(table.columns).index("status")]
+            single = compose_run(root / "conf", [*own, *(f"{k}={table.at[i, k]}" for k in keys)])
+            assert config_sha256(resolved_dict(single)) == run.config_sha256, run.directory
+            continue
         if run.sweep_member:
-            jobs = yaml.safe_load((root / "pipelines" / "specs" / f"{run.directory.parent.name}.yaml").read_text())
-            spec = jobs["jobs"][int(run.directory.name)]
+            spec = specs[run.directory.parent.name]["jobs"][int(run.directory.name)]
         else:
             spec = yaml.safe_load((root / "pipelines" / "specs" / f"{run.directory.name}.yaml").read_text())
         # the app logged the very config the specs stage composed
@@ -289,14 +310,17 @@ def test_params_run_every_paper_scenario():
     # the paper's gains only below their stability limit (docs/model.md, Step size)
     paper = [r for r in runs if any(o.startswith("scenario=paper") for o in r)]
     assert len(paper) == 6 and all("sim.step=2.0e-05" in r for r in paper)
-    sweeps = {n: o.split() for n, o in params["sweeps"].items() if "scenario=collision" in o.split()}
+    sweeps = {n: shlex.split(o) for n, o in params["sweeps"].items() if "scenario=collision" in o.split()}
     assert all("outer_loop=vac,fixed_admittance" in o for o in sweeps.values())
     assert "sim.step=4.0e-05,2.0e-05,1.0e-05,5.0e-06" in sweeps["collision_step"]
-    # the wall cases: stiffness +-10 %, damping +-50 % of the scenario's
+    # the wall cases: stiffness +-10 %, damping +-50 % of the scenario's, the axes of ensemble sweeps
     wall = load_config(["scenario=collision"]).scenario.contact
     for key, scale in (("stiffness", 0.1), ("damping", 0.5)):
-        value = next(o for o in sweeps[f"collision_{key}"] if o.startswith(f"scenario.contact.{key}="))
-        low, high = map(float, value.split("=")[1].split(","))
-        assert (low, high) == pytest.approx((wall[key] * (1 - scale), wall[key] * (1 + scale)))
+        (axes,) = (
+            yaml.safe_load(o.partition("=")[2]) for o in sweeps[f"collision_{key}"] if o.startswith("experiment.axes=")
+        )
+        assert [parse_axis(a) for a in axes] == [
+            (f"scenario.contact.{key}", [wall[key] * (1 - scale), wall[key] * (1 + scale)])
+        ]
     for law in ("aftsmc", "smc"):
         assert any("scenario=real_robot" in r and f"controller={law}" in r and "sim.duration=20.0" in r for r in runs)

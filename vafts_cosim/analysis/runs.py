@@ -44,8 +44,9 @@ IGNORED_BY_LAW = {"aftsmc": ("controller.smc",)}
 #: subtrees an engine never reads: the native engine runs cfg.graph (native blocks, no file paths) but no
 #: hardware link or device (whose FMU path would also tie the hash to the checkout's location)
 IGNORED_BY_ENGINE = {"native": ("link", "device")}
-#: keys of how a run is carried out, not of what it computes (the same records either way)
-IGNORED_ALWAYS = ("sim.isolate", "log.check_space")
+#: keys of how a run is carried out, not of what it computes (the same records either way; which lanes of an
+#: ensemble sweep are logged changes no lane)
+IGNORED_ALWAYS = ("sim.isolate", "log.check_space", "experiment.record")
 #: channels and vector fields every run must log (one element per joint)
 TRACKING_FIELDS = {
     "/joint_states": ("position", "effort"),
@@ -100,7 +101,7 @@ def effective_config(resolved: dict[str, Any]) -> tuple[dict[str, Any], tuple[st
         *parents, leaf = key.split(".")
         node = out
         for p in parents:
-            node = node.get(p, {})
+            node = node.get(p) or {}  # a parent may be null (a run without an experiment)
         node.pop(leaf, None)
     return out, ignored
 
