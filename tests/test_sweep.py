@@ -163,3 +163,34 @@ def test_a_lane_position_out_of_the_sweep_is_one_line(tmp_path):
     assert bad.returncode != 0 and len(lines) == 1, bad.stderr
     assert "experiment.record: 4 is not a lane position of this sweep (0 to 3, or all)" in lines[0]
     assert not (tmp_path / "bad" / LANES_DIR).exists()
+
+
+@pytest.mark.slow
+def test_vafts_report_on_an_ensemble_sweep_of_the_wall_gives_the_robustness_cases(tmp_path):
+    sweep, out = tmp_path / "wall", tmp_path / "rep"
+    sim = [str(BIN / "vafts-sim"), "-m", "scenario=collision", "sim.duration=1.0", "log.every=50"]
+    sim += ["outer_loop=vac,fixed_admittance", "experiment=sweep", "experiment.record=all"]
+    sim += ['experiment.axes=["scenario.contact.stiffness=1800.0,2200.0"]', f"hydra.sweep.dir={sweep}"]
+    ran = subprocess.run(sim, cwd=tmp_path, capture_output=True, text=True, timeout=600)
+    assert ran.returncode == 0, ran.stderr
+    assert "sweep done, 2 runs: 2 ok" in ran.stdout + ran.stderr  # the jobs, not their recorded lanes
+    rep = subprocess.run(
+        [str(BIN / "vafts-report"), str(sweep), "--out", str(out)],
+        cwd=tmp_path,
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
+    assert rep.returncode == 0, rep.stderr
+    report = (out / "REPORT.md").read_text()
+    cases = report[report.index("### Robustness cases") :].split("\n## ")[0]
+    rows = [line.split(" | ")[0] for line in cases.splitlines() if line.startswith("| ") and " | 2e-05 | " in line]
+    assert rows == ["| nominal", "| k = 2200 N/m (+22%)"]  # each case once, by what differs from the first
+    # the report's collision metrics (every step, the recorded runs' summaries) against the ensemble's own table
+    got = pd.read_csv(out / "collision_cases.csv")
+    for job, loop in ((0, "vac"), (1, "fixed_admittance")):
+        table = pd.read_csv(sweep / str(job) / SWEEP_TABLE)
+        mine = got[got.outer_loop == loop].sort_values("run_dir")
+        for key in ("contacts", "contact_duration", "peak_force", "impulse", "impact_speed", "rebound_speed"):
+            # collision_cases.csv keeps 9 significant digits
+            assert mine[key].to_numpy() == pytest.approx(table[key].to_numpy(), rel=1e-8), (loop, key)

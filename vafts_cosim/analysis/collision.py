@@ -220,7 +220,11 @@ def collision_study(results: Sequence[RunMetrics]) -> CollisionStudy | None:
         nominal = series[-1] if None in at or not converged else series[max(i for i in at if i is not None)]
     else:
         nominal = cases[0]
-    ordered = [nominal, *(c for c in series if c is not nominal), *(c for c in cases if c not in series)]
+    ordered = [
+        nominal,
+        *(c for c in series if c is not nominal),
+        *(c for c in cases if c not in series and c is not nominal),
+    ]
     for c in ordered:
         diff = [
             k
