@@ -53,10 +53,15 @@ def native(base: list[str], lane: dict[str, object]) -> object:
     return simulate(load_config([*base, *overrides]))
 
 
-def assert_lanes_are_native_runs(base: list[str], lanes: pd.DataFrame, options: Options = SCALAR) -> pd.DataFrame:
-    sinks = {i: Keep() for i in range(len(lanes))}
+def assert_lanes_are_native_runs(
+    base: list[str], lanes: pd.DataFrame, options: Options = SCALAR, recorded: list[int] | None = None
+) -> pd.DataFrame:
+    """Run ``lanes`` recording ``recorded`` (default all), and check each recorded lane against its native run."""
+    sinks = {i: Keep() for i in (range(len(lanes)) if recorded is None else recorded)}
     table = run_lanes(load_config(base), lanes, record_lanes=sinks, options=options)
     for i, lane in enumerate(lanes.to_dict("records")):
+        if i not in sinks:
+            continue
         ref = native(base, lane)
         row = table.iloc[i]
         assert (row.status, row.message, row.steps) == (ref.outcome.status, ref.outcome.message, ref.outcome.steps)
@@ -82,6 +87,17 @@ def test_each_lane_gives_the_records_of_engine_native_bit_for_bit(graph):
     base = [f"graph={graph}", "sim.duration=0.02", "mismatch=seeded"]
     table = assert_lanes_are_native_runs(base, lanes)
     assert (table.status == "ok").all() and table.steps.tolist() == [1000, 1000, 2000, 1000]
+
+
+def test_recorded_lanes_run_scalar_beside_vector_lanes_and_are_native_runs_bit_for_bit():
+    """A record is its single run's whatever ensemble.width: the recorded lanes run at width 1, the others in vectors
+    (on the robot loop the vector math differs from libm in the last bits within a few steps)."""
+    widths = [w for w in (8, 4) if w in simd.usable_widths()]
+    if not widths:
+        pytest.skip("no AVX2 or AVX-512 with libmvec on this machine")
+    lanes = pd.DataFrame({"scenario.q0[2]": [0.5, 0.52, 0.55, 0.58, 0.6, 0.62, 0.64, 0.66, 0.68]})
+    options = Options(width=str(widths[0]), slots=16, periods=300, workers=1)
+    assert_lanes_are_native_runs(["graph=robot", "sim.duration=0.05"], lanes, options, recorded=[1, 6])
 
 
 def test_friction_switched_off_in_some_lanes_only_is_still_each_lanes_own_run():

@@ -16,7 +16,7 @@ from mcap.reader import make_reader
 
 from vafts_cosim.analysis.metrics import analyse
 from vafts_cosim.analysis.real_robot import robot_metrics
-from vafts_cosim.analysis.runs import load_run
+from vafts_cosim.analysis.runs import load_run, load_runs
 from vafts_cosim.config.compose import load_config
 from vafts_cosim.errors import ConfigError
 from vafts_cosim.experiments.sweep import lane_overrides, parse_axis, record_positions, sweep_lanes
@@ -194,3 +194,17 @@ def test_vafts_report_on_an_ensemble_sweep_of_the_wall_gives_the_robustness_case
         for key in ("contacts", "contact_duration", "peak_force", "impulse", "impact_speed", "rebound_speed"):
             # collision_cases.csv keeps 9 significant digits
             assert mine[key].to_numpy() == pytest.approx(table[key].to_numpy(), rel=1e-8), (loop, key)
+
+
+def test_vafts_report_lists_a_sweeps_failed_and_unrecorded_lanes_as_skipped(tmp_path):
+    sweep = tmp_path / "sweep"
+    sweep.mkdir()
+    (sweep / "summary.json").write_text(json.dumps({"status": "ok", "kind": "sweep"}))
+    table = {"sim.step": [2e-5, 4e-5, 1e-5], "status": ["ok", "diverged", "ok"]}
+    table["message"] = ["completed 10 steps", "|tau| > 1e3 at step 7", "completed 20 steps"]
+    pd.DataFrame(table).to_csv(sweep / SWEEP_TABLE, index=False)
+    runs, skipped = load_runs(tmp_path)
+    assert runs == [] and [(s.reason, s.detail) for s in skipped] == [
+        ("run diverged", "lane 1: |tau| > 1e3 at step 7"),
+        ("not recorded", "2 of 3 lanes ended ok without a log (experiment.record): metrics in the table only"),
+    ]
