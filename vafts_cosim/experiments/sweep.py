@@ -153,7 +153,6 @@ def run_sweep(
     ``overrides``: the command line that composed ``cfg``, and ``swept``: the keys a multirun sweeps, recorded in
     each recorded lane's log as a single run records them.
     """
-
     with holding(out_dir):
         out_dir.mkdir(parents=True, exist_ok=True)
         start = time.perf_counter()
