@@ -187,8 +187,9 @@ def test_first_repro_runs_every_stage_and_writes_the_report(repo):
         assert f"### {label}\n" in report
     # the step series and the robustness counts of the collision claims
     assert "| metric | outer loop | h = 4e-05 s | h = 2e-05 s | converged from | last two changes |" in report
-    # with the fixed-T series' case (the short sweep keeps its first plant sub-step count): five cases
-    assert "at least x2 longer in 5 of 5 cases" in report and "Reported step h = " in report
+    # with the fixed-T series' case (the short sweep keeps its first plant sub-step count) and the four wall cases
+    # (the ensemble sweeps keep their axes whole): seven cases
+    assert "at least x2 longer in 7 of 7 cases" in report and "Reported step h = " in report
     assert "### Plant-step convergence at a fixed controller period T = 4e-05 s" in report
     assert "| Bounded over long horizons |" in report and "![long horizons](figures/long_horizon.png)" in report
 
