@@ -199,12 +199,14 @@ stages:
     outs:
       - pipelines/runs/long_horizon
 
-  # the gain search on the emulated robot's sensed loop (docs/model.md D33): the result table and the gains file it
-  # proposes (and for the AFTSMC its remedy); conf/gains/<law>/real_robot.yaml and conf/remedy/real_robot.yaml are
-  # those files, committed (tests/test_tune.py checks they agree)
+  # the gain search on the emulated robot's sensed loop (experiment=tune, docs/model.md D33), its run directory
+  # pipelines/tune/<law> (every trial, summary.json) and the result table and the gains file it proposes (and for the
+  # AFTSMC its remedy) in reports/tune; conf/gains/<law>/real_robot.yaml and conf/remedy/real_robot.yaml are those
+  # files, committed (tests/test_tune.py checks they agree)
   tune_aftsmc:
     wdir: ..
-    cmd: python -m vafts_cosim.experiments.tune --law aftsmc --conf conf --out reports/tune ${experiments.tune}
+    cmd: vafts-sim experiment=tune controller=aftsmc experiment.tune.report=reports/tune hydra.run.dir=pipelines/tune/aftsmc
+      hydra.output_subdir=null log.reproducible=true ${experiments.tune}
     params:
       - pipelines/params.yaml:
           - experiments
@@ -227,7 +229,8 @@ stages:
       - conf/scenario/hardware_1khz.yaml
       - conf/scenario/real_robot.yaml
       - conf/remedy/projection.yaml
-      - conf/tune
+      - conf/experiment/tune.yaml
+      - conf/hydra
       - vafts_cosim/__init__.py
       - vafts_cosim/clock.py
       - vafts_cosim/supervise.py
@@ -262,7 +265,14 @@ stages:
       - vafts_cosim/settling.py
       - vafts_cosim/stop.py
       - vafts_cosim/experiments/tune.py
+      - vafts_cosim/experiments/search.py
+      - vafts_cosim/app.py
+      - vafts_cosim/preflight.py
+      - vafts_cosim/console.py
+      - vafts_cosim/run.py
+      - vafts_cosim/rundir.py
     outs:
+      - pipelines/tune/aftsmc
       - reports/tune/tune_aftsmc_real_robot.md:
           cache: false
       - reports/tune/aftsmc_real_robot.yaml:
@@ -272,7 +282,8 @@ stages:
 
   tune_smc:
     wdir: ..
-    cmd: python -m vafts_cosim.experiments.tune --law smc --conf conf --out reports/tune ${experiments.tune}
+    cmd: vafts-sim experiment=tune controller=smc experiment.tune.report=reports/tune hydra.run.dir=pipelines/tune/smc
+      hydra.output_subdir=null log.reproducible=true ${experiments.tune}
     params:
       - pipelines/params.yaml:
           - experiments
@@ -295,7 +306,8 @@ stages:
       - conf/scenario/hardware_1khz.yaml
       - conf/scenario/real_robot.yaml
       - conf/remedy/projection.yaml
-      - conf/tune
+      - conf/experiment/tune.yaml
+      - conf/hydra
       - vafts_cosim/__init__.py
       - vafts_cosim/clock.py
       - vafts_cosim/supervise.py
@@ -330,7 +342,14 @@ stages:
       - vafts_cosim/settling.py
       - vafts_cosim/stop.py
       - vafts_cosim/experiments/tune.py
+      - vafts_cosim/experiments/search.py
+      - vafts_cosim/app.py
+      - vafts_cosim/preflight.py
+      - vafts_cosim/console.py
+      - vafts_cosim/run.py
+      - vafts_cosim/rundir.py
     outs:
+      - pipelines/tune/smc
       - reports/tune/tune_smc_real_robot.md:
           cache: false
       - reports/tune/smc_real_robot.yaml:

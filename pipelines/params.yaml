@@ -50,4 +50,4 @@ sweeps:
 # gain search on the emulated robot's sensed loop (stage tune@law, D33: the same budget for both laws)
 experiments:
   long_horizon: --duration 600 --starts 0.5 0.55 0.65 --steps 4e-5 2e-5 1e-5 --remedies dead_zone sigma projection
-  tune: --trials 160 --duration 15
+  tune: experiment.search.trials=160 experiment.tune.duration=15

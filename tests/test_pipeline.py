@@ -55,8 +55,8 @@ STAGE_MODULES = {
     ),
     "report": ("vafts_cosim.analysis.report",),
     "long_horizon": ("vafts_cosim.experiments.long_horizon",),
-    "tune_aftsmc": ("vafts_cosim.experiments.tune",),
-    "tune_smc": ("vafts_cosim.experiments.tune",),
+    "tune_aftsmc": ("vafts_cosim.app", "vafts_cosim.experiments.tune"),
+    "tune_smc": ("vafts_cosim.app", "vafts_cosim.experiments.tune"),
 }
 #: the sampled box of the short fixed-time runs: near the reference start, at rest
 NARROW = (
@@ -99,7 +99,8 @@ def _copy_repo(dst: Path) -> None:
     # the experiments: one short long run per kind, two trials of the gain search on short cases
     params["experiments"] = {
         "long_horizon": "--duration 1 --starts 0.55 --steps 4e-5 --remedies sigma",
-        "tune": f"--trials 2 --duration {SHORT['real_robot']}",
+        "tune": f"experiment.search.trials=2 experiment.search.batch=2 experiment.tune.duration={SHORT['real_robot']} "
+        f"experiment.tune.check_duration={SHORT['real_robot'] + 0.5}",
     }
     (dst / "pipelines" / "params.yaml").write_text(yaml.safe_dump(params, sort_keys=False))
 

@@ -1,56 +1,32 @@
-"""The gain search on the sensed loop (vafts_cosim.experiments.tune, docs/model.md D33): its measures and objective
-against hand-computed cases, its committed result, and its command line."""
+"""The gain search on the sensed loop (experiment=tune, docs/model.md D33): its objective against hand-computed cases,
+the ensemble's measures against a single run's records, its committed result, and vafts-sim experiment=tune."""
 
 from __future__ import annotations
 
+import json
 import subprocess
 import sys
 from pathlib import Path
 
 import numpy as np
+import pandas as pd
 import pytest
 import yaml
-from omegaconf import OmegaConf
 
-from vafts_cosim.config.compose import CONF_DIR
-from vafts_cosim.experiments.tune import TUNE_CONF, CaseScore, Measures, objective
+from vafts_cosim.config.compose import CONF_DIR, load_config
+from vafts_cosim.engines.ensemble import MetricSpec, Options, run_lanes
+from vafts_cosim.engines.select import simulate
+from vafts_cosim.errors import ConfigError
+from vafts_cosim.experiments.tune import TABLE, TRIALS, CaseScore, check_tune, objective, point_columns
+from vafts_cosim.graph.names import elements
 
 ROOT = Path(__file__).resolve().parents[1]
-SIGNALS = tuple(f"controller.{n}[{i}]" for n in ("tau", "error") for i in (1, 2, 3))
-LIMIT = [0.4, 0.4, 0.4]
-
-
-def _measure(rows: list[list[float]], chunks: int = 1) -> CaseScore:
-    """Records at k = 0, 1, ... with step 0.5 s, settle 1 s, fed in ``chunks`` pieces."""
-    m = Measures(SIGNALS, 0.5, 1.0, LIMIT)
-    ks, arr = np.arange(len(rows)), np.asarray(rows, float)
-    for part in np.array_split(np.arange(len(rows)), chunks):
-        m.write(ks[part], arr[part])
-    return m.score("ok")
-
-
-#: tau1..3, e1..3 at t = 0, 0.5, 1.0, 1.5, 2.0, 2.5 s; only t >= 1 s counts
-ROWS = [
-    [0.4, 0.0, 9.0, 0.0, 0.0, 5.0],  # before settle: ignored, however large
-    [0.0, 0.0, 9.0, 0.0, 0.0, 5.0],
-    [0.4, 0.0, 0.1, 0.0, 0.0, 0.01],  # tau1 at its limit
-    [0.0, 0.0, -0.2, 0.0, 0.0, -0.03],
-    [0.0, -0.4, 0.3, 0.0, 0.0, 0.02],  # tau2 at its (negative) limit
-    [0.0, 0.0, 0.3, 0.0, 0.0, 0.0],
-]
-
-
-@pytest.mark.parametrize("chunks", [1, 3])
-def test_the_measures_are_those_computed_by_hand(chunks):
-    score = _measure(ROWS, chunks)
-    assert score.error3 == 0.03  # max |e3| over t >= 1 s
-    assert score.saturated == 2 / 4  # two of the four ticks after settle have a joint at its limit
-    # total variation of tau3 after settle: |-0.2 - 0.1| + |0.3 + 0.2| + 0 = 0.8 N.m over 2.5 - 1.0 = 1.5 s
-    assert score.variation == pytest.approx(0.8 / 1.5, abs=1e-15)
+VAFTS_SIM = str(Path(sys.executable).parent / "vafts-sim")
+SCALAR = Options(width="1", workers=1)
 
 
 def test_the_objective_is_the_documented_sum():
-    tc = OmegaConf.load(CONF_DIR / TUNE_CONF)
+    tc = load_config(["experiment=tune"]).experiment.tune
     tc.saturation_weight, tc.variation_weight, tc.max_saturated = 0.01, 1e-4, 0.01
     tc.infeasible_cost, tc.diverged_cost = 1.0, 10.0
     a = CaseScore("ok", 2e-3, 0.0, 20.0)  # J = 2e-3 + 0 + 1e-4 * 20 = 4e-3
@@ -64,13 +40,65 @@ def test_the_objective_is_the_documented_sum():
     assert objective([a, d], tc) == pytest.approx((4e-3 + 10.0) / 2, abs=1e-15)
 
 
+def test_a_point_sets_the_surface_and_every_joint_of_a_vector_gain():
+    cfg = load_config(["experiment=tune", "controller=aftsmc"])
+    cols = point_columns(cfg, "aftsmc", cfg.experiment.tune, {"surface": 2.0, "kp": 0.1, "k1": 0.2, "theta_max": 0.05})
+    assert cols == {
+        **{f"controller.aftsmc.kc1[{i}]": 3.0 for i in range(3)},  # 1.5 x surface (conf/experiment/tune.yaml)
+        **{f"controller.aftsmc.kc2[{i}]": 4.0 for i in range(3)},  # 2 x surface
+        "controller.aftsmc.kp": 0.1,
+        **{f"controller.aftsmc.k1[{i}]": 0.2 for i in range(3)},
+        "controller.remedy.theta_max": 0.05,
+    }
+
+
+def d33_measures(signals, rows: np.ndarray, t: np.ndarray, settle: float, limit: list[float]) -> CaseScore:
+    """D33's measures of one run's records, computed here from the records (not by the ensemble)."""
+    late = t >= settle
+    e3, tau = rows[late][:, elements("controller.error", signals)[2]], rows[late][:, elements("controller.tau", signals)]
+    saturated = float((np.abs(tau) >= np.asarray(limit)).any(axis=1).mean())
+    return CaseScore("ok", float(np.abs(e3).max()), saturated, float(np.abs(np.diff(tau[:, 2])).sum() / (t[-1] - settle)))
+
+
+@pytest.mark.slow
+def test_the_ensembles_measures_are_those_of_the_single_runs_records():
+    """One case of the search (exact-state gains: at the torque limit, chattering) by engine=native and as a lane."""
+    base = ["scenario=real_robot", "controller=smc", "sim.duration=3", "controller.model.mismatch.seed=1"]
+    cfg = load_config(base)
+    ref = simulate(cfg)
+    expected = d33_measures(ref.signals, ref.rows, ref.k * ref.step, 2.0, list(cfg.controller.torque_limit))
+    lanes = pd.DataFrame({"plant.friction.scale": [1.0]})
+    got = CaseScore.of(run_lanes(cfg, lanes, metrics=MetricSpec(after=2.0), options=SCALAR).iloc[0])
+    assert 0 < expected.saturated < 1 and expected.variation > 1  # the measures see something to measure
+    assert got.error3 == expected.error3 and got.saturated == expected.saturated
+    assert got.variation == pytest.approx(expected.variation, rel=1e-12)
+
+
+@pytest.mark.parametrize(
+    ("override", "message"),
+    [
+        ("+experiment.tune.space.smc.kq=[0.1,1.0]", r"experiment.tune.space.smc.kq: not a gain of controller.smc"),
+        ("experiment.tune.space.smc.kd=[1.0,0.1]", r"experiment.tune.space.smc.kd = \[1.0, 0.1\]: must be"),
+        ("experiment.tune.seeds=[]", "experiment.tune.seeds is empty"),
+        ("controller=aftsmc", None),
+    ],
+)
+def test_a_config_that_cannot_tune_is_one_line_naming_its_key(override, message):
+    cfg = load_config(["experiment=tune", "controller=smc", override])
+    if message is None:
+        assert check_tune(cfg) == "aftsmc"
+        return
+    with pytest.raises(ConfigError, match=message):
+        check_tune(cfg)
+
+
 @pytest.mark.parametrize("law", ["aftsmc", "smc"])
 def test_the_committed_gains_are_those_the_search_proposed(law):
     proposed = yaml.safe_load((ROOT / "reports" / "tune" / f"{law}_real_robot.yaml").read_text())
     committed = yaml.safe_load((CONF_DIR / "gains" / law / "real_robot.yaml").read_text())
     assert committed == proposed
     text = (CONF_DIR / "gains" / law / "real_robot.yaml").read_text()
-    assert f"python -m vafts_cosim.experiments.tune --law {law}" in text  # the command that found them
+    assert f"vafts-sim experiment=tune controller={law}" in text  # the command that found them
 
 
 def test_the_committed_remedy_is_the_one_the_search_proposed():
@@ -80,29 +108,34 @@ def test_the_committed_remedy_is_the_one_the_search_proposed():
 
 
 @pytest.mark.slow
-def test_the_command_line_searches_checks_held_out_seeds_and_writes_its_table(tmp_path):
+def test_vafts_sim_tunes_checks_held_out_seeds_and_refuses_a_bad_key(tmp_path):
+    run, report = tmp_path / "run", tmp_path / "report"
+    tiny = ["experiment.search.trials=2", "experiment.search.batch=2", "experiment.tune.duration=6"]
+    args = [VAFTS_SIM, "experiment=tune", "controller=smc", *tiny, "experiment.tune.check_duration=6.5"]
     out = subprocess.run(
-        [
-            sys.executable,
-            "-m",
-            "vafts_cosim.experiments.tune",
-            "--law",
-            "smc",
-            "--trials",
-            "1",
-            "--duration",
-            "6",
-            "--out",
-            str(tmp_path),
-        ],
+        [*args, f"experiment.tune.report={report}", f"hydra.run.dir={run}"],
         cwd=tmp_path,
         capture_output=True,
         text=True,
         timeout=600,
     )
     assert out.returncode == 0, out.stderr
-    assert "tuning smc: 1 trials" in out.stdout
-    table = (tmp_path / "tune_smc_real_robot.md").read_text()
-    assert "exact-state gains on the sensed loop, held-out seeds" in table and "tuned, held-out seeds" in table
-    gains = yaml.safe_load((tmp_path / "smc_real_robot.yaml").read_text())
+    assert "[ok] tune smc: 2 trials x 6 cases" in out.stdout and " s (budget: 15 min per law)" in out.stdout
+    table = (run / TABLE).read_text()
+    assert "exact-state gains on the sensed loop, held-out seeds" in table and "tuned, held-out seeds, 6.5 s" in table
+    assert (report / "tune_smc_real_robot.md").read_text() == table
+    gains = yaml.safe_load((run / "smc_real_robot.yaml").read_text())
     assert set(gains) == {"slope", "kd", "ks", "phi"}
+    trials = pd.read_csv(run / TRIALS)
+    assert trials["trial"].tolist() == [0, 1] and trials["objective"].min() == pytest.approx(
+        json.loads((run / "summary.json").read_text())["best_value"], rel=1e-12
+    )
+    bad = subprocess.run(
+        [*args, "experiment.tune.seeds=[]", f"hydra.run.dir={tmp_path / 'bad'}"],
+        cwd=tmp_path,
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
+    lines = bad.stderr.strip().splitlines()
+    assert bad.returncode != 0 and len(lines) == 1 and "experiment.tune.seeds is empty" in lines[0], bad.stderr

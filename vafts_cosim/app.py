@@ -252,6 +252,19 @@ def lane_sweep(cfg: DictConfig, out_dir: Path, multirun: bool) -> None:
     say(result_line(summary, out_dir, choose_width(cfg.ensemble.width)), record=not cfg.log.reproducible)
 
 
+def gain_search(cfg: DictConfig, out_dir: Path, multirun: bool, overrides: list[str]) -> None:
+    """``experiment=tune``: the gain search on the sensed loop (vafts_cosim.experiments.tune); prints its table."""
+    from vafts_cosim.experiments.tune import result_line, run_tune
+
+    try:
+        summary = run_tune(cfg, out_dir, overrides=overrides, quiet=multirun)
+    except (ConfigError, RunDirError) as exc:
+        not_run(exc, multirun)
+        return
+    say(summary["table"])
+    say(result_line(summary, out_dir), record=not cfg.log.reproducible)
+
+
 def fixed_time(cfg: DictConfig, out_dir: Path, multirun: bool) -> float | None:
     """``experiment=fixed_time``: classify the sampled states; returns the objective a sweeper maximises."""
     from vafts_cosim.experiments.fixed_time.experiment import check_experiment, run_fixed_time
@@ -298,6 +311,8 @@ def main(cfg: DictConfig) -> float | None:
         portable_record(Path(hc.sweep.dir) / "multirun.yaml", hc.runtime.cwd)
     if cfg.experiment is not None and cfg.experiment.name == "sweep":
         return lane_sweep(cfg, out_dir, multirun)
+    if cfg.experiment is not None and cfg.experiment.name == "tune":
+        return gain_search(cfg, out_dir, multirun, list(hc.overrides.task))
     if cfg.experiment is not None:
         return fixed_time(cfg, out_dir, multirun)
     overrides = list(hc.overrides.task)

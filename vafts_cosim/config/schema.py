@@ -478,6 +478,41 @@ class SearchConfig:
     batch: int = num("[1, inf)")
     sampler: SearchSampler = MISSING
     seed: int = num("[0, inf)")
+    # TPE's random trials before it models the space (null: Optuna's default, 10)
+    startup: int | None = num("[1, inf)", default=None)
+
+
+@dataclass
+class TuneSpace:
+    """The searched gains of each law (experiment=tune): name -> [low, high], sampled on a log scale."""
+
+    aftsmc: dict[str, list[float]] = field(default_factory=dict)
+    smc: dict[str, list[float]] = field(default_factory=dict)
+
+
+@dataclass
+class TuneConfig:
+    """The gain search on the emulated robot's sensed loop (experiment=tune, docs/model.md D33)."""
+
+    # mismatch seeds x friction levels of the cases a trial averages over; the held-out seeds check the result
+    seeds: list[int] = MISSING
+    held_out_seeds: list[int] = MISSING
+    frictions: list[float] = num("[0, inf)")
+    duration: float = num("(0, inf)", why="each case's horizon [s]")
+    settle: float = num("[0, inf)", why="D33: the measures start at t = settle [s]")
+    check_duration: float = num("(0, inf)", why="the held-out check's longer horizon [s]")
+    saturation_weight: float = num("[0, inf)", why="D33: w_s")
+    variation_weight: float = num("[0, inf)", why="D33: w_v")
+    max_saturated: float = num("[0, 1]", why="D33: the constraint on the fraction at the torque limit")
+    infeasible_cost: float = num("[0, inf)", why="D33: w_inf")
+    diverged_cost: float = num("[0, inf)", why="D33: the score of a diverged case")
+    # the gains of each law's sliding surface per unit of the searched `surface`
+    surface: dict[str, dict[str, float]] = field(default_factory=dict)
+    space: TuneSpace = field(default_factory=TuneSpace)
+    # the AFTSMC's robust adaptive law during the search (conf/remedy: none, dead_zone, sigma, projection)
+    remedy: Remedy = MISSING
+    # also write the result table and the gains files here (the pipeline: reports/tune); null: the run directory only
+    report: str | None = None
 
 
 @dataclass
@@ -492,6 +527,8 @@ class ExperimentConfig:
     search: SearchConfig | None = None
     # experiment=sweep (vafts_cosim.experiments.sweep): `key=values` per axis, in Hydra's sweep syntax
     axes: list[str] = field(default_factory=list)
+    # experiment=tune (vafts_cosim.experiments.tune): the gain search of the sensed loop, with `search`
+    tune: TuneConfig | None = None
     # experiment=sweep: max and mean |e| over the records with t >= after [s]
     after: float = num("[0, inf)", default=0.0)
     after_t_max: float = num("[1, inf)", why="D29: a settling after T_max must be seen")

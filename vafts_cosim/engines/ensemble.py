@@ -66,6 +66,9 @@ LANE_KEYS = (
     "controller.model.mismatch.size",
     "controller.model.mismatch.seed",
     "controller.model.mismatch.direction",
+    "controller.remedy.delta",
+    "controller.remedy.sigma",
+    "controller.remedy.theta_max",
     "plant.k",
     "plant.link_lengths",
     "plant.friction.scale",
@@ -335,9 +338,15 @@ class _Account:
                 Metric("sum_sq_error", n_e, 0.0),
             ]
         if n_t:
-            fields += [Metric("max_abs_tau", n_t, 0.0), Metric("tv_tau", 1, 0.0), Metric("prev_tau", n_t, 0.0)]
+            fields += [
+                Metric("max_abs_tau", n_t, 0.0),
+                Metric("tv_tau", 1, 0.0),
+                Metric("tv_tau_after", n_t, 0.0),
+                Metric("prev_tau", n_t, 0.0),
+                Metric("records_after_tau", 1, 0.0),
+            ]
             if len(self.limit) == n_t:
-                fields.append(Metric("at_limit", 1, 0.0))
+                fields += [Metric("at_limit", 1, 0.0), Metric("at_limit_after", 1, 0.0)]
         if self.contact:
             fields += [
                 Metric(n, 1, v)
@@ -412,11 +421,19 @@ class _Account:
             new["max_abs_tau"] = ca.fmax(v["max_abs_tau"], ca.fabs(tau))
             step = ca.sum1(ca.fabs(tau - v["prev_tau"]))
             new["tv_tau"] = v["tv_tau"] + ca.if_else(v["records"] > 0, step, 0)
+            # the after-window's variation: between consecutive records that are both at t >= after
+            late = ca.logic_and(v["records"] > 0, v["prev_t"] >= self.spec.after)
+            after_tau = t >= self.spec.after
+            new["tv_tau_after"] = v["tv_tau_after"] + ca.if_else(
+                late, ca.fabs(tau - v["prev_tau"]), ca.DM.zeros(len(self.tau))
+            )
+            new["records_after_tau"] = v["records_after_tau"] + ca.if_else(after_tau, 1, 0)
             new["prev_tau"] = tau
             if "at_limit" in v:
                 lim = self.p[self.limit]
                 hit = ca.mmax(ca.fabs(tau) - lim) >= 0
                 new["at_limit"] = v["at_limit"] + ca.if_else(hit, 1, 0)
+                new["at_limit_after"] = v["at_limit_after"] + ca.if_else(ca.logic_and(hit, after_tau), 1, 0)
         if self.contact:
             self._contact(v, new, y, t)
         new["prev_t"] = t
@@ -471,8 +488,13 @@ class _Account:
                 out[f"max_abs_tau_{j + 1}"] = float(v["max_abs_tau"][j])
             span = (records - 1) * h
             out["tv_tau_per_s"] = float(v["tv_tau"][0] / span) if span > 0 else math.nan
+            late, span_after = float(v["records_after_tau"][0]), float(v["prev_t"][0]) - self.spec.after
+            for j in range(len(self.tau)):
+                tv = float(v["tv_tau_after"][j] / span_after) if late and span_after > 0 else math.nan
+                out[f"tv_tau_after_per_s_{j + 1}"] = tv
             if "at_limit" in v:
                 out["at_limit_fraction"] = float(v["at_limit"][0] / records) if records else math.nan
+                out["at_limit_fraction_after"] = float(v["at_limit_after"][0] / late) if late else math.nan
         if self.contact:
             start, end, rev = (float(v[n][0]) for n in ("first_start", "last_end", "reversal"))
             contacts = float(v["contacts"][0])
@@ -862,6 +884,9 @@ def prepare(cfg: DictConfig, lanes: pd.DataFrame, metrics: MetricSpec, options: 
     """Check the lane table against ``cfg`` and compute every lane's start (the kernels are built by each process)."""
     cfg = run_config(cfg)
     check_columns(cfg, list(lanes.columns))
+    missing = [str(c) for c in lanes.columns if lanes[c].isna().any()]
+    if missing:
+        raise ConfigError(f"lane columns {', '.join(missing)}: a lane has no value (NaN); give every lane a value")
     structure = Structure.of(cfg)
     starts = lane_starts(structure, cfg, lanes)
     check_structure(structure, starts, lanes)

@@ -1,79 +1,61 @@
-"""Gains for the emulated robot, searched on its sensed loop (docs/model.md D33).
+"""``experiment=tune``: the gains of the emulated robot, searched on its sensed loop (docs/model.md D33).
 
-``python -m vafts_cosim.experiments.tune --law aftsmc|smc [--out DIR] [overrides]`` searches the law's gains
-(conf/tune/real_robot.yaml ``space``; for the AFTSMC also the bound of its projection, D32) with
-Optuna's TPE, sequential and seeded, on ``scenario=real_robot``: the device's sensing, friction, end stops,
-mismatch, 1 kHz hold and torque limits. A trial runs every case (mismatch seed x friction level) and
-scores their mean :func:`objective`; the best trial is then checked on held-out seeds and printed as the
-gains file ``conf/gains/<law>/real_robot.yaml``, with its result table in DIR.
+``vafts-sim experiment=tune controller=aftsmc|smc`` searches the law's gains (``experiment.tune.space``; for the
+AFTSMC also the bound of its projection, D32) with Optuna (``experiment.search``: TPE or CMA-ES, seeded) on
+``scenario=real_robot``: the device's sensing, friction, end stops, mismatch, 1 kHz hold and torque limits. Optuna
+asks ``search.batch`` trials at a time; the batch's trials x cases (mismatch seed x friction level) are the lanes of
+one ensemble call (vafts_cosim.engines.ensemble), and each trial is told the mean :func:`objective` of its cases.
+The best trial and the configured gains are then run on the tuning and the held-out seeds, also as lanes. The run
+directory gets the result table, every trial, the gains file it proposes and summary.json.
 """
 
 from __future__ import annotations
 
-import argparse
-import functools
+import json
 import math
 import time
-from collections.abc import Sequence
-from concurrent.futures import ProcessPoolExecutor
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
 
 import numpy as np
+import pandas as pd
 from omegaconf import DictConfig, OmegaConf, open_dict
 
-from vafts_cosim.config.compose import CONF_DIR, load_config
-from vafts_cosim.engines.select import make_engine
-from vafts_cosim.graph.names import elements
+from vafts_cosim import console
+from vafts_cosim.config.validate import validate
+from vafts_cosim.engines.ensemble import MetricSpec, Options, lane_config, run_config, run_lanes
+from vafts_cosim.engines.simd import choose_width, width_label
+from vafts_cosim.errors import ConfigError
+from vafts_cosim.experiments.search import make_study, run_batches
+from vafts_cosim.rundir import holding
 
-#: the search's settings, relative to the config directory
-TUNE_CONF = Path("tune") / "real_robot.yaml"
-PAPER_KC1, PAPER_KC2 = 1.5, 2.0  # the AFTSMC surface scales the paper's Kc1, Kc2 (conf/gains/aftsmc/paper.yaml)
-SMC_SLOPE = 5.0  # 1/s, the SMC surface scales the baseline's slope (conf/gains/smc/baseline.yaml)
+#: the laws the tuner searches (controller.law)
+LAWS = ("aftsmc", "smc")
+#: the result table and every trial, in the run directory
+TABLE, TRIALS = "tune.md", "trials.csv"
+#: the lane columns of a case
+SEED, FRICTION = "controller.model.mismatch.seed", "plant.friction.scale"
 
 
 @dataclass(frozen=True)
 class CaseScore:
-    """One run's measures after the settling time: max |e3|, saturated fraction, tau3 variation per second."""
+    """One case's measures after the settling time: max |e3|, saturated fraction, tau3 variation per second."""
 
     status: str
     error3: float  # rad
-    saturated: float  # fraction of ticks with some |tau_j| at its limit
+    saturated: float  # fraction of records with some |tau_j| at its limit
     variation: float  # N.m/s
 
-
-class Measures:
-    """A record sink folding every tick after ``settle`` into the measures of :class:`CaseScore`."""
-
-    def __init__(self, signals: Sequence[str], step: float, settle: float, limit: Sequence[float]) -> None:
-        self.e3 = elements("controller.error", signals)[2]
-        self.tau = elements("controller.tau", signals)
-        self.h, self.settle, self.limit = step, settle, np.asarray(limit, float)
-        self.error3 = self.total = self.last_t = 0.0
-        self.ticks = self.saturated = 0
-        self.last: float | None = None
-
-    def write(self, ks: np.ndarray, rows: np.ndarray, last: bool = False) -> None:
-        """Fold one chunk of records (instants ``ks``)."""
-        late = ks * self.h >= self.settle
-        if not late.any():
-            return
-        rows, t = rows[late], ks[late] * self.h
-        tau = rows[:, self.tau]
-        self.error3 = max(self.error3, float(np.abs(rows[:, self.e3]).max()))
-        self.ticks += len(rows)
-        self.saturated += int((np.abs(tau) >= self.limit).any(axis=1).sum())
-        tau3 = tau[:, 2] if self.last is None else np.concatenate([[self.last], tau[:, 2]])
-        self.total += float(np.abs(np.diff(tau3)).sum())
-        self.last, self.last_t = float(tau[-1, 2]), float(t[-1])
-
-    def score(self, status: str) -> CaseScore:
-        span = self.last_t - self.settle
-        return CaseScore(
-            status,
-            self.error3,
-            self.saturated / self.ticks if self.ticks else 1.0,
-            self.total / span if span > 0 else math.inf,
+    @classmethod
+    def of(cls, r: pd.Series) -> CaseScore:
+        """The measures of a lane's result row (vafts_cosim.engines.ensemble.run_lanes, ``after`` = settle)."""
+        return cls(
+            str(r["status"]),
+            float(r["max_abs_error_after_3"]),
+            float(r["at_limit_fraction_after"]),
+            float(r["tv_tau_after_per_s_3"]),
         )
 
 
@@ -93,87 +75,129 @@ def objective(cases: Sequence[CaseScore], tc: DictConfig) -> float:
     return float(np.mean(per)) + float(tc.infeasible_cost) * excess
 
 
-def with_gains(cfg: DictConfig, law: str, point: dict[str, float | str]) -> DictConfig:
-    """``cfg`` with a point's gains of ``law`` (and for the AFTSMC its remedy); gains not searched stay."""
-    cfg = cfg.copy()
-    with open_dict(cfg):
-        if law == "smc":
-            b = cfg.controller.smc
-            b.slope, b.kd, b.ks = [SMC_SLOPE * point["surface"]] * 3, [point["kd"]] * 3, [point["ks"]] * 3
-            b.phi = point["phi"]
-        else:
-            g = cfg.controller.aftsmc
-            g.kc1, g.kc2 = [PAPER_KC1 * point["surface"]] * 3, [PAPER_KC2 * point["surface"]] * 3
-            g.k1, g.k2 = [point["k1"]] * 3, [point["k2"]] * 3
-            g.kp, g.k_robust = point["kp"], point["k_robust"]
-            cfg.controller.remedy.kind = str(point["remedy"])
-            cfg.controller.remedy.theta_max = point["theta_max"]
-    return cfg
+def law_of(cfg: DictConfig) -> str:
+    """The law the config's controller runs, one the tuner searches (one-line ConfigError otherwise)."""
+    law = cfg.controller.law.name
+    if law not in LAWS:
+        raise ConfigError(f"experiment=tune searches controller={' or '.join(LAWS)}, not controller.law={law}")
+    return law
 
 
-@functools.lru_cache(maxsize=64)
-def _case_config(law: str, seed: int, friction: float, extra: tuple[str, ...], conf: str) -> DictConfig:
-    overrides = [f"controller={law}", f"controller.model.mismatch.seed={seed}", f"plant.friction.scale={friction}"]
-    return load_config(["scenario=real_robot", *overrides, *extra], config_dir=Path(conf))
+def gain_keys(cfg: DictConfig, law: str, tc: DictConfig, name: str) -> list[tuple[str, float]]:
+    """The config keys (and factors) a searched ``name`` sets: ``surface``, a gain of the law, or a remedy key."""
+    if name == "surface":
+        return [(f"controller.{law}.{k}", float(f)) for k, f in (tc.surface.get(law) or {}).items()]
+    if name in cfg.controller[law]:
+        return [(f"controller.{law}.{name}", 1.0)]
+    if law == "aftsmc" and name in cfg.controller.remedy and name != "kind":
+        return [(f"controller.remedy.{name}", 1.0)]
+    return []
 
 
-def run_case(law: str, seed: int, friction: float, point: dict | None, tc: DictConfig, extra: tuple) -> CaseScore:
-    """One case of a trial (``point`` None: the configured gains) scored after ``settle``."""
-    cfg = _case_config(law, seed, friction, extra, str(tc.conf))
-    if point is not None:
-        cfg = with_gains(cfg, law, point)
-    step = float(cfg.sim.step)
-    engine = make_engine(cfg)
-    sink = Measures(engine.signals, step, float(tc.settle), list(cfg.controller.torque_limit))
-    outcome = engine.run(round(float(tc.duration) / step), sink)
-    return sink.score(outcome.status)
+def point_columns(cfg: DictConfig, law: str, tc: DictConfig, point: Mapping[str, float]) -> dict[str, float]:
+    """The lane columns of a point of the space (a vector gain: one value on every joint)."""
+    out: dict[str, float] = {}
+    for name, value in point.items():
+        for key, factor in gain_keys(cfg, law, tc, name):
+            node = OmegaConf.select(cfg, key)
+            size = len(node) if OmegaConf.is_list(node) else 0
+            out |= {f"{key}[{i}]": factor * value for i in range(size)} if size else {key: factor * value}
+    return out
 
 
-def _case(args: tuple) -> CaseScore:
-    return run_case(*args)
+def check_tune(cfg: DictConfig) -> str:
+    """The law to tune, or a one-line ConfigError naming the key of a config that cannot run, before anything runs."""
+    validate(cfg)
+    law, tc = law_of(cfg), cfg.experiment.tune
+    space = tc.space[law]
+    if not space:
+        raise ConfigError(f"experiment.tune.space.{law} is empty: name at least one gain to search")
+    for name, bounds in space.items():
+        key = f"experiment.tune.space.{law}.{name}"
+        if not gain_keys(cfg, law, tc, name):
+            valid = ["surface", *(k for k in cfg.controller[law] if isinstance(cfg.controller[law][k], float | list))]
+            valid += [k for k in cfg.controller.remedy if k != "kind"] if law == "aftsmc" else []
+            raise ConfigError(f"{key}: not a gain of controller.{law} (valid: {', '.join(map(str, valid))})")
+        if len(bounds) != 2 or not 0 < bounds[0] < bounds[1]:
+            raise ConfigError(f"{key} = {list(bounds)}: must be [low, high] with 0 < low < high (a log scale)")
+    for k in ("seeds", "held_out_seeds", "frictions"):
+        if not tc[k]:
+            raise ConfigError(f"experiment.tune.{k} is empty")
+    if not tc.settle < min(tc.duration, tc.check_duration):
+        raise ConfigError(f"experiment.tune.settle = {tc.settle} must be < duration and check_duration")
+    return law
 
 
-def evaluate(pool, law: str, point: dict | None, seeds, tc: DictConfig, extra: tuple) -> list[CaseScore]:
-    """Every (seed, friction) case of ``point``, in the pool."""
-    todo = [(law, int(s), float(f), point, tc, extra) for s in seeds for f in tc.frictions]
-    return list(pool.map(_case, todo))
+def search_config(cfg: DictConfig, law: str, tc: DictConfig, *, robust: bool = True) -> DictConfig:
+    """The run every lane varies: the config's for ``duration``; searched (``robust``), the AFTSMC with the search's
+    robust adaptive law (``experiment.tune.remedy``), else with the configured one."""
+    c = run_config(cfg)
+    with open_dict(c):
+        c.sim.duration = float(tc.duration)
+        if law == "aftsmc" and robust:
+            c.controller.remedy.kind = tc.remedy.name
+    return c
 
 
-def suggest(trial, law: str, tc: DictConfig) -> dict[str, float | str]:
-    """A point of the law's space (log scale), and for the AFTSMC its remedy."""
-    point: dict[str, float | str] = {
-        k: trial.suggest_float(k, float(lo), float(hi), log=True) for k, (lo, hi) in tc.space[law].items()
-    }
-    if law == "aftsmc":
-        point["remedy"] = str(tc.remedy)
-    return point
+def cases(seeds: Sequence[int], tc: DictConfig) -> list[dict[str, float]]:
+    """The lane columns of every (mismatch seed, friction level) case."""
+    return [{SEED: int(s), FRICTION: float(f)} for s in seeds for f in tc.frictions]
 
 
-def search(law: str, tc: DictConfig, extra: tuple, pool) -> tuple[dict, float, int]:
-    """The best point of ``trials`` sequential TPE trials, its objective and the number of trials run."""
-    import optuna
-
-    optuna.logging.set_verbosity(optuna.logging.WARNING)
-    sampler = optuna.samplers.TPESampler(seed=int(tc.seed), n_startup_trials=int(tc.startup))
-    study = optuna.create_study(direction="minimize", sampler=sampler)
-    for _ in range(int(tc.trials)):
-        trial = study.ask()
-        point = suggest(trial, law, tc)
-        study.tell(trial, objective(evaluate(pool, law, point, tc.seeds, tc, extra), tc))
-    return suggest(study.best_trial, law, tc), float(study.best_value), len(study.trials)
+def run_cases(cfg: DictConfig, rows: list[dict[str, float]], tc: DictConfig, run: Any) -> list[CaseScore]:
+    """Every row as a lane of one ensemble call (``run``: :func:`lane_runner`), scored after ``settle``."""
+    table = run(cfg, pd.DataFrame(rows))
+    return [CaseScore.of(r) for _, r in table.iterrows()]
 
 
-def summary_row(name: str, cases: Sequence[CaseScore], tc: DictConfig) -> str:
+def lane_runner(tc: DictConfig, options: Options, progress: Any) -> Callable[[DictConfig, pd.DataFrame], pd.DataFrame]:
+    """One ensemble call of a lane table, measured after ``settle``, counted in ``progress``."""
+
+    def run(cfg: DictConfig, lanes: pd.DataFrame) -> pd.DataFrame:
+        progress.total += len(lanes)
+        spec = MetricSpec(after=float(tc.settle))
+        return run_lanes(cfg, lanes, metrics=spec, progress=progress.update, options=options)
+
+    return run
+
+
+def search(cfg: DictConfig, law: str, run: Any) -> tuple[dict[str, float], float, list[dict[str, Any]]]:
+    """The best point of the search, its objective and every trial (its point and J), in the order asked."""
+    x = cfg.experiment
+    tc, s = x.tune, x.search
+    study = make_study(s.sampler.name, int(s.seed), "minimize", startup=s.startup)
+    import optuna  # the search extra (make_study imported it)
+
+    log_uniform = optuna.distributions.LogUniformDistribution
+    space = {k: log_uniform(float(lo), float(hi)) for k, (lo, hi) in tc.space[law].items()}
+    base, each = search_config(cfg, law, tc), cases(tc.seeds, tc)
+    trials: list[dict[str, Any]] = []
+
+    def batch(points: list[dict[str, float]]) -> list[float]:
+        rows = [point_columns(base, law, tc, p) | c for p in points for c in each]
+        scores = run_cases(base, rows, tc, run)
+        values = [objective(scores[i * len(each) : (i + 1) * len(each)], tc) for i in range(len(points))]
+        first = len(trials)
+        trials.extend(
+            {"trial": first + i, **p, "objective": v} for i, (p, v) in enumerate(zip(points, values, strict=True))
+        )
+        return values
+
+    run_batches(study, space, int(s.trials), int(s.batch), batch)
+    return dict(study.best_params), float(study.best_value), trials
+
+
+def summary_row(name: str, scores: Sequence[CaseScore], tc: DictConfig) -> str:
     """A markdown row: objective, worst and mean max|e3|, mean saturated fraction, mean variation, diverged."""
-    ok = [c for c in cases if c.status == "ok"]
+    ok = [c for c in scores if c.status == "ok"]
     worst = max((c.error3 for c in ok), default=math.nan)
     mean_e = float(np.mean([c.error3 for c in ok])) if ok else math.nan
-    sat = float(np.mean([c.saturated for c in cases]))
+    sat = float(np.mean([c.saturated for c in scores]))
     var = float(np.mean([c.variation for c in ok])) if ok else math.nan
-    feasible = "yes" if sat <= float(tc.max_saturated) and len(ok) == len(cases) else "no"
+    feasible = "yes" if sat <= float(tc.max_saturated) and len(ok) == len(scores) else "no"
     return (
-        f"| {name} | {objective(cases, tc):.4g} | {worst:.3e} | {mean_e:.3e} | {100 * sat:.2f} % | {var:.3g} "
-        f"| {len(cases) - len(ok)} | {feasible} |"
+        f"| {name} | {objective(scores, tc):.4g} | {worst:.3e} | {mean_e:.3e} | {100 * sat:.2f} % | {var:.3g} "
+        f"| {len(scores) - len(ok)} | {feasible} |"
     )
 
 
@@ -183,81 +207,138 @@ HEADER = (
 )
 
 
-def gains_yaml(law: str, point: dict, tc: DictConfig, command: str, best: float) -> str:
+def check_rows(cfg: DictConfig, law: str, point: dict[str, float], run: Any) -> list[str]:
+    """The table rows of the configured (exact-state) gains and of ``point`` on the tuning and the held-out seeds
+    (two ensemble calls: the exact-state gains keep the configured adaptive law), and of ``point`` on the held-out
+    seeds for ``check_duration``."""
+    tc = cfg.experiment.tune
+    exact = search_config(cfg, law, tc, robust=False)
+    tuned, cols = search_config(cfg, law, tc), point_columns(exact, law, tc, point)
+    tuning, held = cases(tc.seeds, tc), cases(tc.held_out_seeds, tc)
+    a = run_cases(exact, tuning + held, tc, run)
+    short, long = ({"sim.duration": float(tc[k])} for k in ("duration", "check_duration"))
+    b = run_cases(tuned, [cols | c | short for c in tuning + held] + [cols | c | long for c in held], tc, run)
+    n, m = len(tuning), len(held)
+    name = "exact-state gains on the sensed loop"
+    return [
+        summary_row(f"{name}, tuning seeds", a[:n], tc),
+        summary_row("tuned, tuning seeds", b[:n], tc),
+        summary_row(f"{name}, held-out seeds", a[n:], tc),
+        summary_row("tuned, held-out seeds", b[n : n + m], tc),
+        summary_row(f"tuned, held-out seeds, {float(tc.check_duration):g} s", b[n + m :], tc),
+    ]
+
+
+def gains_yaml(cfg: DictConfig, law: str, point: dict[str, float], command: str, best: float) -> str:
     """The gains file of the best point, headed by the command that found it (no wall time: reproducible)."""
-    cfg = with_gains(_case_config(law, 0, 1.0, (), str(tc.conf)), law, point)
-    remedy = f"; with remedy={point['remedy']} (conf/remedy/real_robot.yaml)" if law == "aftsmc" else ""
+    tc = cfg.experiment.tune
+    base = search_config(cfg, law, tc)
+    tuned = lane_config(base, point_columns(base, law, tc, point))
+    remedy = f"; with remedy={tc.remedy.name} (conf/remedy/real_robot.yaml)" if law == "aftsmc" else ""
     head = (
         f"# {law} gains of the emulated robot's sensed loop (scenario=real_robot_tuned), found by\n#   {command}\n"
-        f"# (docs/model.md D33: TPE on conf/tune/real_robot.yaml, objective {best:.4g}{remedy})\n"
+        f"# (docs/model.md D33: {cfg.experiment.search.sampler.name} on conf/experiment/tune.yaml, objective "
+        f"{best:.4g}{remedy})\n"
     )
-    return head + OmegaConf.to_yaml(cfg.controller[law])
+    return head + OmegaConf.to_yaml(tuned.controller[law])
 
 
-def remedy_yaml(point: dict, command: str) -> str:
-    """The remedy file (conf/remedy/real_robot.yaml) of the AFTSMC's best point."""
+def remedy_yaml(cfg: DictConfig, point: dict[str, float], command: str) -> str:
+    """The remedy file (conf/remedy/real_robot.yaml) of the AFTSMC's best point: its law and searched keys."""
+    tc = cfg.experiment.tune
+    keys = {
+        name: point[name] for name in point if gain_keys(cfg, "aftsmc", tc, name)[0][0].startswith("controller.remedy.")
+    }
+    lines = "".join(f"{k}: {v!r}\n" for k, v in keys.items())
     return (
         "# @package controller.remedy\n"
         f"# the AFTSMC's robust adaptive law on the emulated robot's sensed loop (docs/model.md D32, D33), found by\n"
         f"#   {command}\n"
-        f"defaults:\n  - none\n  - _self_\n\nkind: {point['remedy']}\ntheta_max: {point['theta_max']!r}\n"
+        f"defaults:\n  - none\n  - _self_\n\nkind: {tc.remedy.name}\n{lines}"
     )
 
 
-def main(argv: Sequence[str] | None = None) -> None:
-    """Search one law, check the best point and the configured gains on the held-out seeds, print and write."""
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("overrides", nargs="*", help="Hydra overrides on top of scenario=real_robot")
-    ap.add_argument("--law", choices=("aftsmc", "smc"), default="aftsmc")
-    ap.add_argument("--trials", type=int, help="override the budget of conf/tune/real_robot.yaml")
-    ap.add_argument("--duration", type=float, help="override the horizon of each case [s]")
-    ap.add_argument("--conf", type=Path, default=CONF_DIR, help="the config directory (default: the package's)")
-    ap.add_argument("--out", type=Path, help="write <law>_real_robot.md (the result table) and the gains file here")
-    a = ap.parse_args(argv)
-    tc = OmegaConf.load(a.conf / TUNE_CONF)
-    tc.conf = str(a.conf.resolve())
-    for key in ("trials", "duration"):
-        if getattr(a, key) is not None:
-            tc[key] = getattr(a, key)
-    extra = tuple(a.overrides)
-    start = time.perf_counter()
-    with ProcessPoolExecutor(int(tc.workers)) as pool:
-        point, best, n = search(a.law, tc, extra, pool)
-        seconds = time.perf_counter() - start
-        rows = [
-            summary_row(f"{name}, {which} seeds", evaluate(pool, a.law, p, seeds, tc, extra), tc)
-            for which, seeds in (("tuning", tc.seeds), ("held-out", tc.held_out_seeds))
-            for name, p in (("exact-state gains on the sensed loop", None), ("tuned", point))
-        ]
-        long = tc.copy()
-        long.duration = tc.check_duration
-        held = evaluate(pool, a.law, point, tc.held_out_seeds, long, extra)
-        rows.append(summary_row(f"tuned, held-out seeds, {long.duration:g} s", held, tc))
-    options = [f"--{k} {getattr(a, k)}" for k in ("trials", "duration") if getattr(a, k) is not None]
-    command = " ".join(["python -m vafts_cosim.experiments.tune", f"--law {a.law}", *options, *extra])
+def command_of(law: str, overrides: Sequence[str]) -> str:
+    """The command that reproduces the search: its overrides without those of where it writes and logs."""
+    kept = [o for o in overrides if not o.startswith(("hydra.", "experiment.tune.report", "log.", "controller="))]
+    return " ".join(["vafts-sim experiment=tune", f"controller={law}", *(o for o in kept if o != "experiment=tune")])
+
+
+def run_tune(cfg: DictConfig, out_dir: Path, *, overrides: Sequence[str] = (), quiet: bool = False) -> dict[str, Any]:
+    """Search, check and write (the run directory and ``experiment.tune.report``); returns the summary."""
+    from vafts_cosim.run import recorded, run_metadata
+
+    law = check_tune(cfg)
+    with holding(out_dir):
+        out_dir.mkdir(parents=True, exist_ok=True)
+        start = time.perf_counter()
+        x, options = cfg.experiment, Options.of(cfg)
+        progress = console.progress(
+            0, "lane", "tune", delay=float(cfg.log.progress_after), every=float(cfg.log.progress_every), disable=quiet
+        )
+        with progress:
+            run = lane_runner(x.tune, options, progress)
+            point, best, trials = search(cfg, law, run)
+            rows = check_rows(cfg, law, point, run)
+        command = command_of(law, overrides)
+        files = write_results(cfg, law, point, best, trials, rows, command, out_dir)
+        summary: dict[str, Any] = {
+            "status": "ok",
+            "message": f"{len(trials)} trials",
+            "kind": "tune",
+            "experiment": str(x.name),
+            "controller": law,
+            "trials": len(trials),
+            "cases": len(cases(x.tune.seeds, x.tune)),
+            "best_value": best,
+            "best_point": point,
+            "lane_width": choose_width(options.width),
+            "files": files,
+            "wall_time_s": time.perf_counter() - start,
+        }
+        summary["run"] = run_metadata(cfg, ())
+        (out_dir / "summary.json").write_text(json.dumps(recorded(cfg, summary), indent=2, default=float) + "\n")
+        return summary | {"table": (out_dir / TABLE).read_text()}
+
+
+def write_results(
+    cfg: DictConfig,
+    law: str,
+    point: dict[str, float],
+    best: float,
+    trials: list[dict[str, Any]],
+    rows: list[str],
+    command: str,
+    out_dir: Path,
+) -> list[str]:
+    """tune.md, trials.csv and the gains (and remedy) files in ``out_dir``, and the table and gains files in
+    ``experiment.tune.report`` (as ``tune_<law>_real_robot.md``, ...); returns the names written in ``out_dir``."""
+    x = cfg.experiment
+    tc, s = x.tune, x.search
     table = (
-        f"### {a.law}: {n} trials on {tc.workers} processes\n\n"
+        f"### {law}: {len(trials)} trials ({s.sampler.name}, batches of {int(s.batch)} on the ensemble)\n\n"
         f"Cases: mismatch seeds {list(tc.seeds)} (held out: {list(tc.held_out_seeds)}) x friction "
-        f"{list(tc.frictions)}, {tc.duration:g} s each, scored after {tc.settle:g} s. Best point: {point}\n\n"
-        + HEADER
-        + "\n"
-        + "\n".join(rows)
-        + "\n"
+        f"{list(tc.frictions)}, {float(tc.duration):g} s each, scored after {float(tc.settle):g} s. Best point: "
+        f"{point}\n\n" + HEADER + "\n" + "\n".join(rows) + "\n"
     )
-    print(f"tuning {a.law}: {n} trials, {seconds:.0f} s (budget: 15 min per law)")
-    print(table)
-    text = gains_yaml(a.law, point, tc, command, best)
-    print(f"# conf/gains/{a.law}/real_robot.yaml\n{text}")
-    remedy = remedy_yaml(point, command) if a.law == "aftsmc" else None
-    if remedy is not None:
-        print(f"# conf/remedy/real_robot.yaml\n{remedy}")
-    if a.out is not None:
-        a.out.mkdir(parents=True, exist_ok=True)
-        (a.out / f"tune_{a.law}_real_robot.md").write_text(table)
-        (a.out / f"{a.law}_real_robot.yaml").write_text(text)
-        if remedy is not None:
-            (a.out / f"{a.law}_real_robot_remedy.yaml").write_text(remedy)
+    files = {TABLE: table, f"{law}_real_robot.yaml": gains_yaml(cfg, law, point, command, best)}
+    if law == "aftsmc":
+        files["aftsmc_real_robot_remedy.yaml"] = remedy_yaml(cfg, point, command)
+    for name, text in files.items():
+        (out_dir / name).write_text(text)
+    pd.DataFrame(trials).to_csv(out_dir / TRIALS, index=False)
+    if tc.report is not None:
+        report = Path(str(tc.report))
+        report.mkdir(parents=True, exist_ok=True)
+        for name, text in files.items():
+            (report / (f"tune_{law}_real_robot.md" if name == TABLE else name)).write_text(text)
+    return [*files, TRIALS]
 
 
-if __name__ == "__main__":
-    main()
+def result_line(summary: dict[str, Any], out_dir: Path) -> str:
+    """One line: the law, the trials and cases, the lane width, the elapsed time, the best J and the table."""
+    return (
+        f"[{summary['status']}] tune {summary['controller']}: {summary['trials']} trials x {summary['cases']} cases "
+        f"({width_label(summary['lane_width'])}) in {summary['wall_time_s']:.0f} s (budget: 15 min per law); "
+        f"best J {summary['best_value']:.4g} -> {out_dir / TABLE}"
+    )

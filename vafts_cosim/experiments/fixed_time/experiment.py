@@ -20,10 +20,8 @@ from __future__ import annotations
 import copy
 import functools
 import json
-import logging
 import math
 import time
-import warnings
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -40,6 +38,7 @@ from vafts_cosim.engines.ensemble import MetricSpec, Options, Structure, run_con
 from vafts_cosim.engines.simd import choose_width, width_label
 from vafts_cosim.errors import ConfigError
 from vafts_cosim.experiments.fixed_time.sampler import COORDINATES, initial_states, to_states
+from vafts_cosim.experiments.search import make_study, run_batches
 from vafts_cosim.graph.names import elements
 from vafts_cosim.models.omni import leading_minors, mass_matrix
 from vafts_cosim.models.reference import REFERENCE_PARAMS, joint_reference
@@ -322,36 +321,26 @@ def search(
     """The worst-case search: Optuna asks ``batch`` design points of the box at a time, each batch runs as the lanes
     of one ensemble call (``run``: :func:`run_samples`), each trial is told its :func:`objective`. Returns every
     trial's row (with its design point ``u_*``), the sample-steps and the summary's ``search`` entry."""
-    logging.getLogger("alembic").setLevel(logging.WARNING)  # optuna's storage layer announces its plugins
-    import optuna  # the search extra; only when a search runs
-
     s = x.search
-    optuna.logging.set_verbosity(optuna.logging.WARNING)
-    # TPE's multivariate and constant-liar options are chosen on purpose: Optuna's notice that they are
-    # experimental is not something the user can act on
-    warnings.filterwarnings("ignore", category=optuna.exceptions.ExperimentalWarning)
     seed = int(s.seed)
-    if s.sampler.name == "cmaes":
-        sampler = optuna.samplers.CmaEsSampler(
-            x0=dict.fromkeys(COORDINATES, 0.5), seed=seed, warn_independent_sampling=False
-        )
-    else:
-        sampler = optuna.samplers.TPESampler(
-            seed=seed, multivariate=True, constant_liar=True, warn_independent_sampling=False
-        )
-    study = optuna.create_study(direction="maximize", sampler=sampler)
+    study = make_study(s.sampler.name, seed, "maximize", x0=dict.fromkeys(COORDINATES, 0.5), startup=s.startup)
+    import optuna  # the search extra (make_study imported it)
+
     space = {c: optuna.distributions.UniformDistribution(0.0, 1.0) for c in COORDINATES}
     rows: list[dict[str, Any]] = []
     steps = 0
-    while len(rows) < int(s.trials):
-        batch = [study.ask(space) for _ in range(min(int(s.batch), int(s.trials) - len(rows)))]
-        u = np.array([[t.params[c] for c in COORDINATES] for t in batch])
-        found, n = run(list(range(len(rows), len(rows) + len(batch))), to_states(u, x.sampler))
-        for trial, point, r in zip(batch, u, found, strict=True):
+
+    def batch(points: list[dict[str, float]]) -> list[float]:
+        nonlocal steps
+        u = np.array([[p[c] for c in COORDINATES] for p in points])
+        found, n = run(list(range(len(rows), len(rows) + len(points))), to_states(u, x.sampler))
+        for point, r in zip(u, found, strict=True):
             r |= {f"u_{c}": float(v) for c, v in zip(COORDINATES, point, strict=True)}
-            study.tell(trial, objective(pd.DataFrame([r]), horizon))
-        rows += found
+        rows.extend(found)
         steps += n
+        return [objective(pd.DataFrame([r]), horizon) for r in found]
+
+    run_batches(study, space, int(s.trials), int(s.batch), batch)
     best = study.best_trial
     entry = {"sampler": s.sampler.name, "trials": len(rows), "batch": int(s.batch), "seed": seed}
     return rows, steps, {"search": entry | {"best_trial": best.number, "best_value": best.value}}
