@@ -113,7 +113,7 @@ def test_vafts_sim_tunes_checks_held_out_seeds_and_refuses_a_bad_key(tmp_path):
     tiny = ["experiment.search.trials=2", "experiment.search.batch=2", "experiment.tune.duration=6"]
     args = [VAFTS_SIM, "experiment=tune", "controller=smc", *tiny, "experiment.tune.check_duration=6.5"]
     out = subprocess.run(
-        [*args, f"experiment.tune.report={report}", f"hydra.run.dir={run}"],
+        [*args, f"experiment.tune.report={report}", "log.reproducible=true", f"hydra.run.dir={run}"],
         cwd=tmp_path,
         capture_output=True,
         text=True,
@@ -126,10 +126,10 @@ def test_vafts_sim_tunes_checks_held_out_seeds_and_refuses_a_bad_key(tmp_path):
     assert (report / "tune_smc_real_robot.md").read_text() == table
     gains = yaml.safe_load((run / "smc_real_robot.yaml").read_text())
     assert set(gains) == {"slope", "kd", "ks", "phi"}
-    trials = pd.read_csv(run / TRIALS)
-    assert trials["trial"].tolist() == [0, 1] and trials["objective"].min() == pytest.approx(
-        json.loads((run / "summary.json").read_text())["best_value"], rel=1e-12
-    )
+    trials, summary = pd.read_csv(run / TRIALS), json.loads((run / "summary.json").read_text())
+    assert trials["trial"].tolist() == [0, 1] and trials["objective"].min() == pytest.approx(summary["best_value"])
+    # reproducible records: no wall-clock field, no path of this checkout
+    assert summary["status"] == "ok" and "wall_time_s" not in summary and str(ROOT) not in json.dumps(summary)
     bad = subprocess.run(
         [*args, "experiment.tune.seeds=[]", f"hydra.run.dir={tmp_path / 'bad'}"],
         cwd=tmp_path,

@@ -1,16 +1,16 @@
 # smc gains of the emulated robot's sensed loop (scenario=real_robot_tuned), found by
-#   python -m vafts_cosim.experiments.tune --law smc --trials 160 --duration 15.0
-# (docs/model.md D33: TPE on conf/tune/real_robot.yaml, objective 0.007273)
+#   vafts-sim experiment=tune controller=smc experiment.search.trials=160 experiment.tune.duration=15
+# (docs/model.md D33: tpe on conf/experiment/tune.yaml, objective 0.00723)
 slope:
-- 140.12301584776228
-- 140.12301584776228
-- 140.12301584776228
+- 166.78596599317058
+- 166.78596599317058
+- 166.78596599317058
 kd:
-- 0.07459153462446266
-- 0.07459153462446266
-- 0.07459153462446266
+- 0.04866313768159097
+- 0.04866313768159097
+- 0.04866313768159097
 ks:
-- 0.02296516155035989
-- 0.02296516155035989
-- 0.02296516155035989
-phi: 0.02619614212523081
+- 0.03068967384933957
+- 0.03068967384933957
+- 0.03068967384933957
+phi: 0.09585320261914262
