@@ -55,9 +55,14 @@ def test_a_point_sets_the_surface_and_every_joint_of_a_vector_gain():
 def d33_measures(signals, rows: np.ndarray, t: np.ndarray, settle: float, limit: list[float]) -> CaseScore:
     """D33's measures of one run's records, computed here from the records (not by the ensemble)."""
     late = t >= settle
-    e3, tau = rows[late][:, elements("controller.error", signals)[2]], rows[late][:, elements("controller.tau", signals)]
+    e3, tau = (
+        rows[late][:, elements("controller.error", signals)[2]],
+        rows[late][:, elements("controller.tau", signals)],
+    )
     saturated = float((np.abs(tau) >= np.asarray(limit)).any(axis=1).mean())
-    return CaseScore("ok", float(np.abs(e3).max()), saturated, float(np.abs(np.diff(tau[:, 2])).sum() / (t[-1] - settle)))
+    return CaseScore(
+        "ok", float(np.abs(e3).max()), saturated, float(np.abs(np.diff(tau[:, 2])).sum() / (t[-1] - settle))
+    )
 
 
 @pytest.mark.slow

@@ -495,8 +495,8 @@ class TuneConfig:
     """The gain search on the emulated robot's sensed loop (experiment=tune, docs/model.md D33)."""
 
     # mismatch seeds x friction levels of the cases a trial averages over; the held-out seeds check the result
-    seeds: list[int] = MISSING
-    held_out_seeds: list[int] = MISSING
+    seeds: list[int] = num("[0, inf)", why="controller.model.mismatch.seed of each case")
+    held_out_seeds: list[int] = num("[0, inf)", why="mismatch seeds the search never sees")
     frictions: list[float] = num("[0, inf)")
     duration: float = num("(0, inf)", why="each case's horizon [s]")
     settle: float = num("[0, inf)", why="D33: the measures start at t = settle [s]")

@@ -115,7 +115,8 @@ def check_tune(cfg: DictConfig) -> str:
     for name, bounds in space.items():
         key = f"experiment.tune.space.{law}.{name}"
         if not gain_keys(cfg, law, tc, name):
-            valid = ["surface", *(k for k in cfg.controller[law] if isinstance(cfg.controller[law][k], float | list))]
+            gains = cfg.controller[law]
+            valid = ["surface", *(k for k in gains if isinstance(gains[k], float) or OmegaConf.is_list(gains[k]))]
             valid += [k for k in cfg.controller.remedy if k != "kind"] if law == "aftsmc" else []
             raise ConfigError(f"{key}: not a gain of controller.{law} (valid: {', '.join(map(str, valid))})")
         if len(bounds) != 2 or not 0 < bounds[0] < bounds[1]:
@@ -144,7 +145,7 @@ def cases(seeds: Sequence[int], tc: DictConfig) -> list[dict[str, float]]:
     return [{SEED: int(s), FRICTION: float(f)} for s in seeds for f in tc.frictions]
 
 
-def run_cases(cfg: DictConfig, rows: list[dict[str, float]], tc: DictConfig, run: Any) -> list[CaseScore]:
+def run_cases(cfg: DictConfig, rows: list[dict[str, float]], run: Any) -> list[CaseScore]:
     """Every row as a lane of one ensemble call (``run``: :func:`lane_runner`), scored after ``settle``."""
     table = run(cfg, pd.DataFrame(rows))
     return [CaseScore.of(r) for _, r in table.iterrows()]
@@ -175,7 +176,7 @@ def search(cfg: DictConfig, law: str, run: Any) -> tuple[dict[str, float], float
 
     def batch(points: list[dict[str, float]]) -> list[float]:
         rows = [point_columns(base, law, tc, p) | c for p in points for c in each]
-        scores = run_cases(base, rows, tc, run)
+        scores = run_cases(base, rows, run)
         values = [objective(scores[i * len(each) : (i + 1) * len(each)], tc) for i in range(len(points))]
         first = len(trials)
         trials.extend(
@@ -215,9 +216,9 @@ def check_rows(cfg: DictConfig, law: str, point: dict[str, float], run: Any) -> 
     exact = search_config(cfg, law, tc, robust=False)
     tuned, cols = search_config(cfg, law, tc), point_columns(exact, law, tc, point)
     tuning, held = cases(tc.seeds, tc), cases(tc.held_out_seeds, tc)
-    a = run_cases(exact, tuning + held, tc, run)
+    a = run_cases(exact, tuning + held, run)
     short, long = ({"sim.duration": float(tc[k])} for k in ("duration", "check_duration"))
-    b = run_cases(tuned, [cols | c | short for c in tuning + held] + [cols | c | long for c in held], tc, run)
+    b = run_cases(tuned, [cols | c | short for c in tuning + held] + [cols | c | long for c in held], run)
     n, m = len(tuning), len(held)
     name = "exact-state gains on the sensed loop"
     return [
