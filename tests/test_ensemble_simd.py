@@ -1,4 +1,8 @@
-"""SIMD lanes against scalar lanes on 10^3 sampled states of the paper loop and the real-robot loop (slow)."""
+"""SIMD lanes against scalar lanes on 10^3 sampled states of the paper loop and the real-robot loop (slow).
+
+Beside the issue's bound, the same comparison between two runs of the same lanes whose starts differ by one
+ulp: how much the metrics of these loops move on their own under a last-bit change (docs/ensemble.md).
+"""
 
 from __future__ import annotations
 
@@ -18,19 +22,53 @@ from vafts_cosim.experiments.fixed_time.sampler import initial_states
 HORIZON = 1.5
 #: metrics compared to 1e-9 relative (the settling time to one step, the class exactly)
 METRICS = ("peak_torque", "max_error_after_t_max", "min_minor_1", "min_minor_2", "min_minor_3")
+#: the issue's bound on every metric but the class and the settling time (relative)
+BOUND = 1e-9
+GRAPHS = ("paper_native", "robot")
 
 
-def classified(graph: str, width: int) -> pd.DataFrame:
+def classified(graph: str, width: int, nudge: bool = False) -> pd.DataFrame:
+    """The fixed-time rows of 10^3 sampled states at ``width`` lanes (``nudge``: every start one ulp up)."""
     cfg = load_config(
         ["experiment=fixed_time", f"graph={graph}", "experiment.samples=1000", "experiment.convergence=0"]
     )
     plan = make_plan(cfg, 0.5)
     plan = dataclasses.replace(plan, horizon=HORIZON, options=Options(width=str(width), slots=256, periods=2000))
     states = initial_states(cfg.experiment)
+    if nudge:
+        states = np.nextafter(states, np.inf)
     rows, _ = run_samples(
         plan, list(range(len(states))), states, 0.0, np.asarray(cfg.plant.k, float), reference_start(cfg)
     )
     return pd.DataFrame(rows)
+
+
+def differences(a: pd.DataFrame, b: pd.DataFrame) -> dict[str, float]:
+    """Classes that differ, the worst settling-time difference in steps, the worst relative difference per metric."""
+    worst = {"classes": float((a["class"] != b["class"]).sum())}
+    both = a["settling_time"].notna() & b["settling_time"].notna()
+    steps = (a["settling_time"][both] - b["settling_time"][both]).abs() / a["step"][both]
+    worst["settling_time [steps]"] = float(steps.max()) if len(steps) else 0.0
+    worst["settled in one only"] = float((a["settling_time"].notna() != b["settling_time"].notna()).sum())
+    for m in METRICS:
+        x, y = a[m].to_numpy(float), b[m].to_numpy(float)
+        ok = np.isfinite(x) & np.isfinite(y)
+        worst[m] = float((np.abs(x[ok] - y[ok]) / np.maximum(np.abs(x[ok]), 1e-300)).max(initial=0.0))
+        worst[f"{m} finite in one only"] = float((np.isfinite(x) != np.isfinite(y)).sum())
+    return worst
+
+
+def within_bound(worst: dict[str, float]) -> bool:
+    """The issue's agreement: no class or finiteness differs, settling within one step, metrics within BOUND."""
+    counts = [v for k, v in worst.items() if k == "classes" or k.endswith("only")]
+    return not any(counts) and worst["settling_time [steps]"] <= 1 + 1e-9 and all(worst[m] <= BOUND for m in METRICS)
+
+
+def widest() -> int:
+    width = max(simd.usable_widths())
+    if width == 1:
+        pytest.skip("no AVX2 or AVX-512 with libmvec on this machine")
+    return width
 
 
 #: what this test measured on the project's EPYC (docs/ensemble.md): the issue's bounds are not met on either loop
@@ -42,26 +80,21 @@ MISSES = {
 
 @pytest.mark.slow
 @pytest.mark.parametrize(
-    "graph", [pytest.param(g, marks=pytest.mark.xfail(reason=why, strict=True)) for g, why in MISSES.items()]
+    "graph", [pytest.param(g, marks=pytest.mark.xfail(reason=MISSES[g], strict=True)) for g in GRAPHS]
 )
 def test_simd_lanes_classify_every_state_as_scalar_lanes_do(graph):
-    width = max(simd.usable_widths())
-    if width == 1:
-        pytest.skip("no AVX2 or AVX-512 with libmvec on this machine")
-    scalar, vector = classified(graph, 1), classified(graph, width)
-    differ = scalar["class"] != vector["class"]
-    print(f"\n{graph}: {int(differ.sum())} of {len(scalar)} classes differ: {scalar[differ].to_dict('records')[:3]}")
-    assert not differ.any()
-    both = scalar["settling_time"].notna()
-    assert (vector["settling_time"].notna() == both).all()
-    steps = (scalar["settling_time"][both] - vector["settling_time"][both]).abs() / scalar["step"][both]
-    assert (steps <= 1 + 1e-9).all()
-    worst = {"settling_time [steps]": float(steps.max()) if len(steps) else 0.0}
-    for m in METRICS:
-        a, b = scalar[m].to_numpy(float), vector[m].to_numpy(float)
-        ok = np.isfinite(a)
-        assert (np.isfinite(b) == ok).all()
-        rel = np.abs(a[ok] - b[ok]) / np.maximum(np.abs(a[ok]), 1e-300)
-        worst[m] = float(rel.max(initial=0.0))
-        assert worst[m] <= 1e-9, (m, worst[m])
-    print(f"\n{graph}, {width} lanes against scalar, {len(scalar)} states: worst difference {worst}")
+    width = widest()
+    worst = differences(classified(graph, 1), classified(graph, width))
+    print(f"\n{graph}, {width} lanes against scalar, 1000 states: worst difference {worst}")
+    assert within_bound(worst), worst
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("graph", GRAPHS)
+def test_a_one_ulp_change_of_the_starts_alone_breaks_the_bound(graph):
+    """The bound above is finer than these loops' own conditioning: the same lanes from starts one ulp apart
+    already differ by more, so only bit-identical arithmetic (width 1, libm) can meet it."""
+    width = widest()
+    worst = differences(classified(graph, width), classified(graph, width, nudge=True))
+    print(f"\n{graph}, {width} lanes, 1000 starts against the same starts one ulp up: {worst}")
+    assert not within_bound(worst), worst
