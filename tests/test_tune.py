@@ -4,6 +4,7 @@ the ensemble's measures against a single run's records, its committed result, an
 from __future__ import annotations
 
 import json
+import signal
 import subprocess
 import sys
 from pathlib import Path
@@ -144,3 +145,25 @@ def test_vafts_sim_tunes_checks_held_out_seeds_and_refuses_a_bad_key(tmp_path):
     )
     lines = bad.stderr.strip().splitlines()
     assert bad.returncode != 0 and len(lines) == 1 and "experiment.tune.seeds is empty" in lines[0], bad.stderr
+
+
+@pytest.mark.slow
+def test_an_interrupted_search_keeps_the_trials_told_and_says_so(tmp_path):
+    run = tmp_path / "run"
+    args = ["experiment=tune", "controller=smc", "experiment.search.trials=8", "experiment.search.batch=2"]
+    args += ["experiment.tune.duration=6", "log.progress_after=0", "log.progress_every=1", f"hydra.run.dir={run}"]
+    proc = subprocess.Popen([VAFTS_SIM, *args], cwd=tmp_path, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    try:
+        for line in proc.stderr:  # the progress lines; the second batch's total is 24 lanes
+            if "/24 lanes" in line:
+                break
+        proc.send_signal(signal.SIGINT)
+        _, err = proc.communicate(timeout=120)
+    finally:
+        proc.kill()
+    assert (
+        proc.returncode == 130
+        and err.strip().splitlines()[-1] == "vafts-sim: interrupted; the runs that finished are kept"
+    )
+    summary, trials = json.loads((run / "summary.json").read_text()), pd.read_csv(run / TRIALS)
+    assert summary["status"] == "interrupted" and summary["trials"] == len(trials) >= 2

@@ -162,8 +162,8 @@ def lane_runner(tc: DictConfig, options: Options, progress: Any) -> Callable[[Di
     return run
 
 
-def search(cfg: DictConfig, law: str, run: Any) -> tuple[dict[str, float], float, list[dict[str, Any]]]:
-    """The best point of the search, its objective and every trial (its point and J), in the order asked."""
+def search(cfg: DictConfig, law: str, run: Any, trials: list[dict[str, Any]]) -> tuple[dict[str, float], float]:
+    """The best point of the search and its objective; ``trials`` gets every trial (its point and J) as it is told."""
     x = cfg.experiment
     tc, s = x.tune, x.search
     study = make_study(s.sampler.name, int(s.seed), "minimize", startup=s.startup)
@@ -172,7 +172,6 @@ def search(cfg: DictConfig, law: str, run: Any) -> tuple[dict[str, float], float
     log_uniform = optuna.distributions.LogUniformDistribution
     space = {k: log_uniform(float(lo), float(hi)) for k, (lo, hi) in tc.space[law].items()}
     base, each = search_config(cfg, law, tc), cases(tc.seeds, tc)
-    trials: list[dict[str, Any]] = []
 
     def batch(points: list[dict[str, float]]) -> list[float]:
         rows = [point_columns(base, law, tc, p) | c for p in points for c in each]
@@ -185,7 +184,7 @@ def search(cfg: DictConfig, law: str, run: Any) -> tuple[dict[str, float], float
         return values
 
     run_batches(study, space, int(s.trials), int(s.batch), batch)
-    return dict(study.best_params), float(study.best_value), trials
+    return dict(study.best_params), float(study.best_value)
 
 
 def summary_row(name: str, scores: Sequence[CaseScore], tc: DictConfig) -> str:
@@ -267,39 +266,46 @@ def command_of(law: str, overrides: Sequence[str]) -> str:
 
 def run_tune(cfg: DictConfig, out_dir: Path, *, overrides: Sequence[str] = (), quiet: bool = False) -> dict[str, Any]:
     """Search, check and write (the run directory and ``experiment.tune.report``); returns the summary."""
-    from vafts_cosim.run import recorded, run_metadata
-
     law = check_tune(cfg)
     with holding(out_dir):
         out_dir.mkdir(parents=True, exist_ok=True)
         start = time.perf_counter()
         x, options = cfg.experiment, Options.of(cfg)
-        progress = console.progress(
-            0, "lane", "tune", delay=float(cfg.log.progress_after), every=float(cfg.log.progress_every), disable=quiet
-        )
-        with progress:
-            run = lane_runner(x.tune, options, progress)
-            point, best, trials = search(cfg, law, run)
-            rows = check_rows(cfg, law, point, run)
-        command = command_of(law, overrides)
-        files = write_results(cfg, law, point, best, trials, rows, command, out_dir)
         summary: dict[str, Any] = {
-            "status": "ok",
-            "message": f"{len(trials)} trials",
+            "status": "interrupted",
+            "message": "interrupted; the trials told so far are in trials.csv",
             "kind": "tune",
             "experiment": str(x.name),
             "controller": law,
-            "trials": len(trials),
             "cases": len(cases(x.tune.seeds, x.tune)),
-            "best_value": best,
-            "best_point": point,
             "lane_width": choose_width(options.width),
-            "files": files,
-            "wall_time_s": time.perf_counter() - start,
         }
-        summary["run"] = run_metadata(cfg, ())
-        (out_dir / "summary.json").write_text(json.dumps(recorded(cfg, summary), indent=2, default=float) + "\n")
+        progress = console.progress(
+            0, "lane", "tune", delay=float(cfg.log.progress_after), every=float(cfg.log.progress_every), disable=quiet
+        )
+        trials: list[dict[str, Any]] = []
+        try:
+            with progress:
+                run = lane_runner(x.tune, options, progress)
+                point, best = search(cfg, law, run, trials)
+                rows = check_rows(cfg, law, point, run)
+        except KeyboardInterrupt:
+            pd.DataFrame(trials).to_csv(out_dir / TRIALS, index=False)
+            write_summary(cfg, summary | {"trials": len(trials), "wall_time_s": time.perf_counter() - start}, out_dir)
+            raise
+        files = write_results(cfg, law, point, best, trials, rows, command_of(law, overrides), out_dir)
+        summary |= {"status": "ok", "message": f"{len(trials)} trials", "trials": len(trials), "best_value": best}
+        summary |= {"best_point": point, "files": files, "wall_time_s": time.perf_counter() - start}
+        write_summary(cfg, summary, out_dir)
         return summary | {"table": (out_dir / TABLE).read_text()}
+
+
+def write_summary(cfg: DictConfig, summary: dict[str, Any], out_dir: Path) -> None:
+    """summary.json with the run's metadata (no wall-clock fields under ``log.reproducible``)."""
+    from vafts_cosim.run import recorded, run_metadata
+
+    summary = summary | {"run": run_metadata(cfg, ())}
+    (out_dir / "summary.json").write_text(json.dumps(recorded(cfg, summary), indent=2, default=float) + "\n")
 
 
 def write_results(
