@@ -103,6 +103,7 @@ stages:
         - vafts_cosim/engines
         - vafts_cosim/experiments/__init__.py
         - vafts_cosim/experiments/fixed_time
+        - vafts_cosim/experiments/search.py
         - vafts_cosim/experiments/sweep.py
         - vafts_cosim/fmu/__init__.py
         - vafts_cosim/fmu/archive.py
