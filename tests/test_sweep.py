@@ -21,6 +21,8 @@ from vafts_cosim.config.compose import load_config
 from vafts_cosim.errors import ConfigError
 from vafts_cosim.experiments.sweep import lane_overrides, parse_axis, record_positions, sweep_lanes
 from vafts_cosim.results import LANES_DIR, SWEEP_TABLE
+from vafts_cosim.run import run_experiment
+from vafts_cosim.rundir import holding
 
 BIN = Path(sys.executable).parent
 
@@ -208,3 +210,15 @@ def test_vafts_report_lists_a_sweeps_failed_and_unrecorded_lanes_as_skipped(tmp_
         ("run diverged", "lane 1: |tau| > 1e3 at step 7"),
         ("not recorded", "2 of 3 lanes ended ok without a log (experiment.record): metrics in the table only"),
     ]
+
+
+def test_a_recorded_lane_of_a_sweep_still_running_is_running_not_killed(tmp_path):
+    whole, sweep = tmp_path / "whole", tmp_path / "sweep"
+    run_experiment(load_config(["sim.duration=0.05", "engine=native"]), whole, quiet=True)
+    lane = sweep / LANES_DIR / "0"
+    lane.mkdir(parents=True)
+    data = (whole / "run.mcap").read_bytes()
+    (lane / "run.mcap").write_bytes(data[: len(data) // 2])  # a log being written: no summary yet
+    with holding(sweep):  # the sweep's process holds its directory, not each lane's
+        _, skipped = load_runs(sweep)
+    assert [s.reason for s in skipped] == ["running"] and "is writing it" in skipped[0].detail

@@ -315,6 +315,8 @@ def _ended(path: Path, directory: Path, log: LogContents, salvage: bool) -> dict
     if log.truncation is None:
         return Skipped(path, "wrong schema", "no 'summary' metadata record")
     running = holder(directory)
+    if running is None and directory.parent.name == LANES_DIR:  # a recorded lane: its sweep holds the directory
+        running = holder(directory.parent.parent)
     if running is not None:
         return Skipped(path, "running", f"{running} is writing it")
     if not salvage:
