@@ -62,7 +62,7 @@ FMI3 = FmiVersion(
     "fmi3",
 )
 VERSIONS = {"2.0": FMI2, "3.0": FMI3}
-CORE_FILES = ("vafts_fmu.h", "vafts_core.c")
+CORE_FILES = ("vafts_fmu.h", "vafts_log.h", "vafts_core.c")
 
 
 @functools.cache

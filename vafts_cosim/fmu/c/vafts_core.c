@@ -18,6 +18,7 @@
 #include <string.h>
 
 #include "vafts_fmu.h"
+#include "vafts_log.h"
 
 static const Variable VARIABLES[VAFTS_NV] = {VAFTS_VARIABLES};
 
@@ -61,17 +62,19 @@ static const char *state_name(State s) {
 
 /* ---- logging ---------------------------------------------------------------------------------- */
 
-static void log_message(const Instance *inst, Status status, const char *category, const char *format, va_list ap) {
-    char message[1024];
+/* "function: reason" (no prefix for a NULL function) to the importer's logger, formatted by vafts_log.h */
+static void log_message(const Instance *inst, Status status, const char *category, const char *function,
+                        const char *format, va_list ap) {
+    char message[VAFTS_MESSAGE_SIZE];
     if (!inst->emit) return;
-    vsnprintf(message, sizeof message, format, ap);
+    vafts_format(message, function, format, ap);
     inst->emit(inst, status, category, message);
 }
 
 int vafts_fail(Instance *inst, const char *format, ...) {
     va_list ap;
     va_start(ap, format);
-    if (!inst->capture) log_message(inst, VAFTS_ERROR, "logStatusError", format, ap);
+    if (!inst->capture) log_message(inst, VAFTS_ERROR, "logStatusError", NULL, format, ap);
     else if (!inst->reason[0]) vsnprintf(inst->reason, sizeof inst->reason, format, ap); /* the first reason */
     va_end(ap);
     return 1;
@@ -88,28 +91,19 @@ static int release(Instance *inst, int failed) {
     return failed;
 }
 
-static void log_text(const Instance *inst, Status status, const char *category, const char *format, ...) {
-    va_list ap;
-    va_start(ap, format);
-    log_message(inst, status, category, format, ap);
-    va_end(ap);
-}
-
 static void log_call(Instance *inst, const char *format, ...) {
     va_list ap;
     if (!inst->log_calls) return;
     va_start(ap, format);
-    log_message(inst, VAFTS_OK, "logCalls", format, ap);
+    log_message(inst, VAFTS_OK, "logCalls", NULL, format, ap);
     va_end(ap);
 }
 
 Status vafts_error(Instance *inst, const char *function, const char *format, ...) {
-    char reason[900];
     va_list ap;
     va_start(ap, format);
-    vsnprintf(reason, sizeof reason, format, ap);
+    log_message(inst, VAFTS_ERROR, "logStatusError", function, format, ap);
     va_end(ap);
-    log_text(inst, VAFTS_ERROR, "logStatusError", "%s: %s", function, reason);
     inst->d.state = STATE_ERROR;
     return VAFTS_ERROR;
 }
@@ -117,12 +111,10 @@ Status vafts_error(Instance *inst, const char *function, const char *format, ...
 /* FMI 2.0 section 2.1.3: with fmi2Discard "function logger was called in the FMU"; whether it shows
  * the message is the importer's choice (debug mode), so it is always called. */
 Status vafts_discard(Instance *inst, const char *function, const char *format, ...) {
-    char reason[900];
     va_list ap;
     va_start(ap, format);
-    vsnprintf(reason, sizeof reason, format, ap);
+    log_message(inst, VAFTS_DISCARD, "logStatusDiscard", function, format, ap);
     va_end(ap);
-    log_text(inst, VAFTS_DISCARD, "logStatusDiscard", "%s: %s", function, reason);
     return VAFTS_DISCARD;
 }
 

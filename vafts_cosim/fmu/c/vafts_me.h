@@ -14,8 +14,8 @@ enum { N_X = 6, N_U = 6, N_Y = 12, N_Z = 6, N_ROWS = N_X + N_Y, N_COLS = N_X + N
 enum { WORK_REALS = 8192, WORK_INTS = 256, WORK_ARGS = 16 };
 
 typedef struct MeInstance MeInstance;
-/* the wrapper's logger: one message of `function` with status ME_ERROR */
-typedef void (*MeLog)(MeInstance *inst, const char *function, const char *text);
+/* the wrapper's logger: one message "function: reason" (vafts_log.h) with status ME_ERROR */
+typedef void (*MeLog)(MeInstance *inst, const char *message);
 
 struct MeInstance {
     double v[N_VARS];

@@ -12,9 +12,9 @@ typedef struct {
     char name[128];
 } Instance;
 
-static void log_error(MeInstance *core, const char *function, const char *text) {
+static void log_error(MeInstance *core, const char *message) {
     Instance *s = (Instance *)core;
-    if (s->cb.logger) s->cb.logger(s->cb.componentEnvironment, s->name, fmi2Error, "logStatusError", "%s: %s", function, text);
+    if (s->cb.logger) s->cb.logger(s->cb.componentEnvironment, s->name, fmi2Error, "logStatusError", "%s", message);
 }
 
 #define CORE(c) (&((Instance *)(c))->core)

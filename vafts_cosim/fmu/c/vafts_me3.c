@@ -15,15 +15,9 @@ typedef struct {
     fmi3LogMessageCallback log;
 } Instance;
 
-static void log_error(MeInstance *core, const char *function, const char *text) {
+static void log_error(MeInstance *core, const char *message) {
     Instance *s = (Instance *)core;
-    char message[640];
-    if (!s->log) return;
-    strncpy(message, function, sizeof message - 1);
-    message[sizeof message - 1] = 0;
-    strncat(message, ": ", sizeof message - strlen(message) - 1);
-    strncat(message, text, sizeof message - strlen(message) - 1);
-    s->log(s->env, fmi3Error, "logStatusError", message);
+    if (s->log) s->log(s->env, fmi3Error, "logStatusError", message);
 }
 
 /* used by the generated stubs */

@@ -6,21 +6,21 @@
  * computed lazily from (t, x, u, p); M(q) must stay positive definite (docs/model.md D18). */
 #include <math.h>
 #include <stdarg.h>
-#include <stdio.h>
 #include <string.h>
 
+#include "vafts_log.h"
 #include "vafts_me.h"
 
 typedef int (*Generated)(const casadi_real **, casadi_real **, casadi_int *, casadi_real *, int);
 typedef int (*Work)(casadi_int *, casadi_int *, casadi_int *, casadi_int *);
 
 int me_fail(MeInstance *s, const char *function, const char *fmt, ...) {
-    char text[512];
+    char message[VAFTS_MESSAGE_SIZE];
     va_list ap;
     va_start(ap, fmt);
-    vsnprintf(text, sizeof text, fmt, ap);
+    vafts_format(message, function, fmt, ap); /* "function: reason", as the co-simulation core's */
     va_end(ap);
-    s->log(s, function, text);
+    s->log(s, message);
     return ME_ERROR;
 }
 
@@ -165,8 +165,7 @@ int me_indicators(MeInstance *s, const char *function, double *z, size_t nz) {
 }
 
 int me_nominals(MeInstance *s, const char *function, double *nominal, size_t nx) {
-    size_t i;
     if (!nominal || nx != N_X) return me_fail(s, function, "the nominals array is NULL or its size %zu is not 6", nx);
-    for (i = 0; i < nx; i++) nominal[i] = 1.0;
+    memcpy(nominal, NOMINAL, sizeof NOMINAL); /* the states' nominal attributes (vafts_me_model.h) */
     return ME_OK;
 }
