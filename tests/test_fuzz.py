@@ -72,8 +72,8 @@ def test_a_planted_crash_is_found_and_its_seed_reproduces_it(fmus: dict[str, Pat
 
 def test_an_unlogged_discard_is_found(fmus: dict[str, Path], tmp_path: Path) -> None:
     """The oracle side: a discard that says nothing is a finding, with no crash needed."""
-    log = 'log_text(inst, VAFTS_DISCARD, "logStatusDiscard", "%s: %s", function, reason);'
-    fmu = sabotaged(fmus["plant"], tmp_path / "VaftsOmniPlant.fmu", log, "(void)reason;")
+    log = 'log_message(inst, VAFTS_DISCARD, "logStatusDiscard", function, format, ap);'
+    fmu = sabotaged(fmus["plant"], tmp_path / "VaftsOmniPlant.fmu", log, "(void)function;")
     proc = fuzz(tmp_path, "--sequences", "300", str(fmu))
     assert proc.returncode == 1
     unlogged = r"FINDING \[unlogged\] fmi2 VaftsOmniPlant seed=\d+ call=\d+ .* returned Discard without logging"

@@ -258,7 +258,8 @@ def _deps(rows: dict[str, list[int]], name: str, knowns: list[int]) -> str:
 
 
 def model_header(cfg: DictConfig, guid: str) -> str:
-    """vafts_me_model.h: the GUID, the value-reference offsets and the start values of every variable."""
+    """vafts_me_model.h: the GUID, the value-reference offsets, the start values of every variable and the
+    states' nominals."""
     vars_ = variables(cfg)
     names = [v["name"] for v in vars_]
     starts = ", ".join(v.get("start", "0.0") for v in vars_)
