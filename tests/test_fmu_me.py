@@ -144,15 +144,22 @@ def test_vafts_sim_refuses_a_model_exchange_fmu_in_one_line(me_fmu, tmp_path):
     assert "Traceback" not in proc.stdout + proc.stderr
 
 
-def test_what_it_does_not_provide_is_refused(me_fmu):
-    """FMU states (canGetAndSetFMUstate is false; FMI 3.0: a generated stub) and a wrong array size: an error."""
+def test_what_it_does_not_provide_is_refused(me_fmu, capsys):
+    """FMU states (canGetAndSetFMUstate is false; FMI 3.0: a generated stub) and a wrong array size: an error,
+    logged as "function: reason" (vafts_log.h, the co-simulation FMUs' form; FMPy's default logger prints it)."""
     from fmpy.fmi1 import FMICallException
 
+    v3 = is_fmi3(me_fmu)
     plant, _ = plant_me(me_fmu, plant_values(load_config(["engine=master", "graph=paper"])))
     with pytest.raises(FMICallException):
-        plant.getFMUState() if is_fmi3(me_fmu) else plant.getFMUstate()
+        plant.getFMUState() if v3 else plant.getFMUstate()
     dx = (c_double * 5)()
     with pytest.raises(FMICallException):
-        (plant.getContinuousStateDerivatives if is_fmi3(me_fmu) else plant.getDerivatives)(dx, 5)
+        (plant.getContinuousStateDerivatives if v3 else plant.getDerivatives)(dx, 5)
     plant.terminate()
     plant.freeInstance()
+    out = capsys.readouterr().out
+    state = "fmi3GetFMUState" if v3 else "fmi2GetFMUstate"
+    derivatives = "fmi3GetContinuousStateDerivatives" if v3 else "fmi2GetDerivatives"
+    assert f"{state}: not supported by this FMU (see the capability flags)" in out, out
+    assert f"{derivatives}: the derivatives array is NULL or its size 5 is not 6" in out, out
