@@ -14,7 +14,10 @@
  * truncated to VAFTS_MESSAGE_SIZE and always NUL-terminated. */
 static void vafts_format(char message[VAFTS_MESSAGE_SIZE], const char *function, const char *format, va_list ap) {
     int n = function ? snprintf(message, VAFTS_MESSAGE_SIZE, "%s: ", function) : 0;
-    if (n < 0) n = 0, message[0] = '\0';
+    if (n < 0) {
+        n = 0;
+        message[0] = '\0';
+    }
     if (n >= VAFTS_MESSAGE_SIZE - 1) return; /* the function's name alone fills it (terminated by snprintf) */
     if (vsnprintf(message + n, VAFTS_MESSAGE_SIZE - (size_t)n, format, ap) < 0) message[n] = '\0';
 }
