@@ -20,7 +20,7 @@ from fmpy.sundials.cvode import CV_SUCCESS, CVodeSVtolerances
 from fmpy.sundials.libraries import sundials_cvode
 
 #: atol = factor * nominal * rtol of each continuous state. "fmi": the FMI standard's absoluteTolerance =
-#: nominal * tolerance * 0.01 (FMI 2.0.4 section 2.2.7, attribute nominal; FMI 3.0 section 2.4.7.4);
+#: nominal * tolerance * 0.01 (FMI 2.0.4 section 2.2.7, attribute nominal);
 #: "fmpy": what CVodeSolver sets by itself (nominal * rtol), 100 times looser.
 ATOL_FACTORS = {"fmi": 0.01, "fmpy": 1.0}
 STATES = tuple(f"q[{i}]" for i in (1, 2, 3)) + tuple(f"qd[{i}]" for i in (1, 2, 3))
