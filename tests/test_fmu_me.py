@@ -144,13 +144,13 @@ def test_vafts_sim_refuses_a_model_exchange_fmu_in_one_line(me_fmu, tmp_path):
     assert "Traceback" not in proc.stdout + proc.stderr
 
 
-def test_what_it_does_not_provide_is_refused(me_fmu, capsys):
+def test_what_it_does_not_provide_is_refused(me_fmu):
     """FMU states (canGetAndSetFMUstate is false; FMI 3.0: a generated stub) and a wrong array size: an error,
-    logged as "function: reason" (vafts_log.h, the co-simulation FMUs' form; FMPy's default logger prints it)."""
+    logged as "function: reason" (vafts_log.h, the co-simulation FMUs' form)."""
     from fmpy.fmi1 import FMICallException
 
-    v3 = is_fmi3(me_fmu)
-    plant, _ = plant_me(me_fmu, plant_values(load_config(["engine=master", "graph=paper"])))
+    v3, messages = is_fmi3(me_fmu), []
+    plant, _ = plant_me(me_fmu, plant_values(load_config(["engine=master", "graph=paper"])), messages.append)
     with pytest.raises(FMICallException):
         plant.getFMUState() if v3 else plant.getFMUstate()
     dx = (c_double * 5)()
@@ -158,7 +158,7 @@ def test_what_it_does_not_provide_is_refused(me_fmu, capsys):
         (plant.getContinuousStateDerivatives if v3 else plant.getDerivatives)(dx, 5)
     plant.terminate()
     plant.freeInstance()
-    out = capsys.readouterr().out
+    out = "\n".join(messages)
     state = "fmi3GetFMUState" if v3 else "fmi2GetFMUstate"
     derivatives = "fmi3GetContinuousStateDerivatives" if v3 else "fmi2GetDerivatives"
     assert f"{state}: not supported by this FMU (see the capability flags)" in out, out

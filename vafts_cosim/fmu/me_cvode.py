@@ -7,14 +7,23 @@ the sample -> plant. Each sample is a time event (tau jumps there): CVODE stops 
 
 from __future__ import annotations
 
-from ctypes import c_double, c_void_p
+from collections.abc import Callable
+from ctypes import byref, c_double, c_void_p
 from pathlib import Path
 from typing import Any
 
 import numpy as np
-from fmpy import extract, read_model_description
-from fmpy.fmi2 import FMU2Model, FMU2Slave
+from fmpy import calloc, extract, free, read_model_description
+from fmpy.fmi2 import (
+    FMU2Model,
+    FMU2Slave,
+    fmi2CallbackAllocateMemoryTYPE,
+    fmi2CallbackFreeMemoryTYPE,
+    fmi2CallbackFunctions,
+    fmi2CallbackLoggerTYPE,
+)
 from fmpy.fmi3 import FMU3Model, FMU3Slave
+from fmpy.logging import addLoggerProxy
 from fmpy.sundials import CVodeSolver
 from fmpy.sundials.cvode import CV_SUCCESS, CVodeSVtolerances
 from fmpy.sundials.libraries import sundials_cvode
@@ -36,17 +45,31 @@ def is_fmi3(path: Path) -> bool:
     return read_model_description(str(path)).fmiVersion == "3.0"
 
 
-def open_fmu(path: Path, name: str) -> tuple[Any, dict]:
-    """The instantiated FMU (FMPy: its Model Exchange interface if it has one) and its variables by name."""
+def open_fmu(path: Path, name: str, log: Callable[[str], None] | None = None) -> tuple[Any, dict]:
+    """The instantiated FMU (FMPy: its Model Exchange interface if it has one) and its variables by name;
+    ``log`` receives each message it logs (default: FMPy prints them)."""
     md = read_model_description(str(path))
-    me = md.modelExchange is not None
+    me, version3 = md.modelExchange is not None, md.fmiVersion == "3.0"
     cls = {(True, False): FMU2Model, (False, False): FMU2Slave, (True, True): FMU3Model, (False, True): FMU3Slave}
     ident = (md.modelExchange or md.coSimulation).modelIdentifier
-    fmu = cls[me, md.fmiVersion == "3.0"](
-        guid=md.guid, unzipDirectory=extract(str(path)), modelIdentifier=ident, instanceName=name
-    )
-    fmu.instantiate()
+    fmu = cls[me, version3](guid=md.guid, unzipDirectory=extract(str(path)), modelIdentifier=ident, instanceName=name)
+    if log is None:
+        fmu.instantiate()
+    elif version3:
+        fmu.instantiate(logMessage=lambda env, status, category, message: log(message.decode()))
+    else:
+        fmu.instantiate(callbacks=_fmi2_callbacks(log))
     return fmu, {v.name: v for v in md.modelVariables}
+
+
+def _fmi2_callbacks(log: Callable[[str], None]) -> fmi2CallbackFunctions:
+    """FMI 2.0 callbacks whose logger passes each message, formatted by FMPy's C proxy, to ``log``."""
+    cb = fmi2CallbackFunctions()
+    cb.logger = fmi2CallbackLoggerTYPE(lambda env, name, status, category, message: log(message.decode()))
+    cb.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
+    cb.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
+    addLoggerProxy(byref(cb))
+    return cb
 
 
 def set_values(fmu: Any, refs: dict, values: dict[str, float]) -> None:
@@ -69,10 +92,10 @@ def initialize(fmu: Any, version3: bool) -> None:
     fmu.exitInitializationMode()
 
 
-def plant_me(path: Path, values: dict[str, float]) -> tuple[Any, dict]:
+def plant_me(path: Path, values: dict[str, float], log: Callable[[str], None] | None = None) -> tuple[Any, dict]:
     """The ME plant with ``values`` (parameters, start states q[i], qd[i]) set, in continuous-time mode."""
     version3 = is_fmi3(path)
-    plant, refs = open_fmu(path, "plant")
+    plant, refs = open_fmu(path, "plant", log)
     set_values(plant, refs, values)
     initialize(plant, version3)
     plant.updateDiscreteStates() if version3 else plant.newDiscreteStates()
