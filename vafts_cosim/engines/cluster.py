@@ -19,12 +19,10 @@ import sys
 import tempfile
 import time
 from collections.abc import Callable, Iterator
+from concurrent.futures import Future
 from pathlib import Path
-from typing import Any
 
-import numpy as np
-
-from vafts_cosim.engines.ensemble import SHARDS_PER_WORKER, Plan, run_shard, shard_indices
+from vafts_cosim.engines.ensemble import Options, Shard, run_shard
 from vafts_cosim.errors import ConfigError
 
 #: times Ray runs a shard again after its worker died (a killed process, a lost node)
@@ -33,8 +31,11 @@ RETRIES = 5
 ROOT = Path(__file__).resolve().parents[2]
 
 
-def run_ray(plan: Plan, lanes: np.ndarray, progress: Callable[[int], None] | None) -> list[tuple[int, dict[str, Any]]]:
-    """Every lane of ``lanes`` in shards on the Ray cluster of ``plan.options.address``: (lane index, row)."""
+@contextlib.contextmanager
+def ray_workers(options: Options) -> Iterator[tuple[int, Callable[[Shard], Future]]]:
+    """``(workers, submit)`` on the Ray cluster of ``options.address`` (a local Ray for the run if null):
+    ``submit(shard)`` runs :func:`run_shard` as a task of one CPU, a future of its result. Workers: the
+    cluster's CPUs unless ``options.workers``."""
     try:
         import ray
     except ImportError:
@@ -43,20 +44,11 @@ def run_ray(plan: Plan, lanes: np.ndarray, progress: Callable[[int], None] | Non
     if started:
         os.environ.setdefault("RAY_USAGE_STATS_ENABLED", "0")
         with _signals_kept():
-            ray.init(address=plan.options.address, include_dashboard=False, log_to_driver=False)
+            ray.init(address=options.address, include_dashboard=False, log_to_driver=False)
     try:
         cpus = int(ray.cluster_resources().get("CPU", 1))
-        parts = (plan.options.workers or cpus) * SHARDS_PER_WORKER
         task = ray.remote(num_cpus=1, max_retries=RETRIES)(run_shard)
-        pending = [task.remote(plan.shard(p)) for p in shard_indices(lanes, parts, plan.width)]
-        out: list[tuple[int, dict[str, Any]]] = []
-        while pending:
-            done, pending = ray.wait(pending, num_returns=1)
-            rows, _ = ray.get(done[0])
-            out += rows
-            if progress is not None:
-                progress(len(rows))
-        return out
+        yield options.workers or cpus, lambda shard: task.remote(shard).future()
     finally:
         if started:
             ray.shutdown()

@@ -18,14 +18,15 @@ metrics. Chosen lanes also hand every record to a sink (e.g. a decimated MCAP lo
 from __future__ import annotations
 
 import atexit
+import contextlib
 import ctypes
 import fnmatch
 import math
 import os
 import re
-from collections.abc import Callable, Mapping, Sequence
-from concurrent.futures import ProcessPoolExecutor, as_completed
-from dataclasses import dataclass
+from collections.abc import Callable, Iterator, Mapping, Sequence
+from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
+from dataclasses import dataclass, replace
 from multiprocessing import get_context
 from pathlib import Path
 from typing import Any
@@ -907,8 +908,11 @@ def outcome_columns(outcome: Outcome, stopped_by: str) -> dict[str, Any]:
     return {"status": outcome.status, "message": outcome.message, "steps": outcome.steps, "stopped_by": stopped_by}
 
 
-#: shards per worker process: small, so that the last one leaves the other workers idle briefly
+#: shards per worker process, of the lane-steps still queued: small, so that the last ones leave the other
+#: workers idle briefly
 SHARDS_PER_WORKER = 8
+#: shards in flight per worker: the one it runs and the next, so that it never waits on this process
+IN_FLIGHT = 2
 
 
 def run_plan(
@@ -923,21 +927,132 @@ def run_plan(
         out += run_shard(plan.shard(recorded), sinks, progress)[0]
     if not rest.size:
         return out
-    if plan.options.backend == "ray":
-        from vafts_cosim.engines.cluster import run_ray
-
-        return out + run_ray(plan, rest, progress)
-    workers = plan.options.workers or os.cpu_count() or 1
-    if workers <= 1 or rest.size <= plan.width:
-        return out + run_shard(plan.shard(rest), None, progress)[0]
-    return out + _run_pool(plan, rest, workers, progress)
+    with LaneQueue(plan.options, progress) as queue:
+        queue.add(plan, rest)
+        for _, rows in queue.finished():
+            out += rows
+    return out
 
 
-def shard_indices(lanes: np.ndarray, parts: int, width: int) -> list[np.ndarray]:
-    """``lanes`` in ``parts`` contiguous shards of whole vectors (of ``width`` lanes) where possible."""
-    blocks = -(-lanes.size // width)
-    cuts = np.array_split(np.arange(blocks), max(1, min(parts, blocks)))
-    return [lanes[c[0] * width : (c[-1] + 1) * width] for c in cuts if c.size]
+@dataclass
+class _Pending:
+    """Lanes of one plan waiting for a shard, with their priority and the order they came in."""
+
+    priority: int
+    order: int
+    plan: Plan
+    lanes: np.ndarray
+
+    @property
+    def work(self) -> np.ndarray:
+        """Each waiting lane's steps to its horizon (what it costs at most)."""
+        return self.plan.starts.n_steps[self.lanes]
+
+
+class LaneQueue:
+    """A work queue of lanes on the backend of ``options``: lanes of any plans, added at any time (also while
+    shards run), cut into shards as workers free up, the highest ``priority`` first, then in the order added.
+
+    A shard holds whole vectors of one plan's lanes, about 1 / (workers x :data:`SHARDS_PER_WORKER`) of the
+    lane-steps still queued, so shards shrink towards the end and no core waits long for the last one.
+    :meth:`finished` yields each shard's rows as it finishes; a caller may :meth:`add` the lanes those rows
+    call for (an experiment's next rung) before it asks for the next, and they run while the rest still run.
+    A lane's row does not depend on which lanes share its shard or vector.
+    """
+
+    def __init__(self, options: Options, progress: Callable[[int], None] | None = None) -> None:
+        self.options, self.progress = options, progress
+        self.pending: list[_Pending] = []
+        self.running: dict[Future, Plan] = {}
+        self._compiled: list[Plan] = []  # plans whose kernels this process has built
+        self._added = 0
+        self._stack = contextlib.ExitStack()
+        self.workers = 0
+        self._submit: Callable[[Shard], Future] | None = None
+
+    def __enter__(self) -> LaneQueue:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        for f in self.running:
+            f.cancel()
+        self._stack.__exit__(*exc)
+
+    def add(self, plan: Plan, lanes: Sequence[int] | np.ndarray, priority: int = 0) -> None:
+        """Queue ``lanes`` (positions in ``plan``) to run, before every lane of a lower ``priority``."""
+        lanes = np.asarray(lanes, dtype=np.intp)
+        if lanes.size:
+            self.pending.append(_Pending(priority, self._added, plan, lanes))
+            self._added += 1
+            self.pending.sort(key=lambda p: (-p.priority, p.order))
+
+    def finished(self) -> Iterator[tuple[Plan, list[tuple[int, dict[str, Any]]]]]:
+        """``(plan, [(lane, row), ...])`` of each shard as it finishes, until nothing is queued or running."""
+        while self.pending or self.running:
+            self._fill()
+            done, _ = wait(self.running, return_when=FIRST_COMPLETED)
+            for f in done:
+                plan = self.running.pop(f)
+                rows, _ = f.result()
+                if self.progress is not None:
+                    self.progress(len(rows))
+                yield plan, rows
+
+    def _fill(self) -> None:
+        """Submit shards until every worker has :data:`IN_FLIGHT` or nothing is queued."""
+        if self._submit is None:
+            options = self.options
+            if options.backend == "local" and sum(p.lanes.size for p in self.pending) <= self.pending[0].plan.width:
+                options = replace(options, workers=1)  # one vector at first: no worker processes to start
+            self.workers, self._submit = self._stack.enter_context(workers(options))
+        while self.pending and len(self.running) < self.workers * IN_FLIGHT:
+            plan, shard = self._cut()
+            if self.workers > 1 and not any(p is plan for p in self._compiled):
+                _built(shard)  # compile once, here, before the workers load it
+                self._compiled.append(plan)
+            self.running[self._submit(shard)] = plan
+
+    def _cut(self) -> tuple[Plan, Shard]:
+        """The next shard: whole vectors of the first pending lanes, about its share of the queued lane-steps."""
+        first = self.pending[0]
+        queued = sum(float(p.work.sum()) for p in self.pending)
+        share = queued / (self.workers * SHARDS_PER_WORKER)
+        w = first.plan.width
+        cum = np.cumsum(first.work)
+        n = min(first.lanes.size, -(-(int(np.searchsorted(cum, share)) + 1) // w) * w)
+        lanes, first.lanes = first.lanes[:n], first.lanes[n:]
+        if not first.lanes.size:
+            self.pending.pop(0)
+        return first.plan, first.plan.shard(lanes)
+
+
+def _inline(shard: Shard) -> Future:
+    """A shard run in this process, as a finished future."""
+    f: Future = Future()
+    f.set_result(run_shard(shard))
+    return f
+
+
+@contextlib.contextmanager
+def workers(options: Options) -> Iterator[tuple[int, Callable[[Shard], Future]]]:
+    """``(workers, submit)`` of a backend: ``submit(shard)`` runs :func:`run_shard` there, a future of its result."""
+    if options.backend == "ray":
+        from vafts_cosim.engines.cluster import ray_workers
+
+        with ray_workers(options) as found:
+            yield found
+        return
+    n = options.workers or os.cpu_count() or 1
+    if n <= 1:
+        yield 1, _inline
+        return
+    pool = _pool(n)
+    try:
+        yield n, lambda shard: pool.submit(run_shard, shard)
+    except BaseException:
+        _POOLS.pop(n, None)
+        pool.shutdown(wait=False, cancel_futures=True)
+        raise
 
 
 #: the worker processes of this process, by their number: kept between calls (an experiment's rounds reuse
@@ -956,25 +1071,3 @@ def _shutdown_pools() -> None:
     for pool in _POOLS.values():
         pool.shutdown(wait=False, cancel_futures=True)
     _POOLS.clear()
-
-
-def _run_pool(
-    plan: Plan, lanes: np.ndarray, workers: int, progress: Callable[[int], None] | None
-) -> list[tuple[int, dict[str, Any]]]:
-    """Shards on ``workers`` spawned processes (the kernels compile once, here, before they start)."""
-    _built(plan.shard(lanes[:1]))
-    out: list[tuple[int, dict[str, Any]]] = []
-    pool = _pool(workers)
-    shards = shard_indices(lanes, workers * SHARDS_PER_WORKER, plan.width)
-    futures = [pool.submit(run_shard, plan.shard(p)) for p in shards]
-    try:
-        for f in as_completed(futures):
-            rows, _ = f.result()
-            out += rows
-            if progress is not None:
-                progress(len(rows))
-    except BaseException:
-        _POOLS.pop(workers, None)
-        pool.shutdown(wait=False, cancel_futures=True)
-        raise
-    return out

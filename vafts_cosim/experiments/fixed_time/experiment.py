@@ -36,7 +36,8 @@ from omegaconf import DictConfig
 
 from vafts_cosim import console
 from vafts_cosim.config.validate import validate
-from vafts_cosim.engines.ensemble import MetricSpec, Options, Structure, run_config, run_lanes
+from vafts_cosim.engines.ensemble import LaneQueue, MetricSpec, Options, Structure, prepare, run_config
+from vafts_cosim.engines.ensemble import Plan as EnsemblePlan
 from vafts_cosim.engines.simd import choose_width, width_label
 from vafts_cosim.errors import ConfigError
 from vafts_cosim.experiments.fixed_time.sampler import COORDINATES, initial_states, to_states
@@ -256,16 +257,29 @@ def reference_start(cfg: DictConfig) -> np.ndarray:
     return np.asarray(ca.DM(joint_reference(ca.DM(0.0), ca.DM(p))[0])).ravel()
 
 
-def _round(plan: Plan, jobs: dict[int, tuple[np.ndarray, float]], progress: Callable[[int], None]) -> list[Run]:
-    """One ensemble call: sample i from x0 at its step, for each ``(x0, step)`` of ``jobs``; runs in jobs' order."""
-    states = np.array([x0 for x0, _ in jobs.values()]).reshape(len(jobs), len(STATE_KEYS))
-    lanes = pd.DataFrame(states, columns=list(STATE_KEYS))
-    lanes["sim.step"] = [h for _, h in jobs.values()]
-    lanes["sim.duration"] = plan.horizon
-    table = run_lanes(
-        plan.cfg, lanes, metrics=MetricSpec(plan.band, plan.t_max), progress=progress, options=plan.options
-    )
-    return [Run.of(r, plan.n_steps(float(r["sim.step"]))) for _, r in table.iterrows()]
+@dataclass
+class Ladder:
+    """The ensemble plans of a set of samples, one per step of the rerun ladder (made when a sample first needs
+    it), each with every sample as a lane: the kernels and rows of a round of all samples at that step."""
+
+    plan: Plan
+    samples: list[int]  # the lanes of every rung, in this order
+    states: np.ndarray
+    rungs: dict[float, EnsemblePlan] = field(default_factory=dict)
+
+    def rung(self, step: float) -> EnsemblePlan:
+        """The plan of every sample at ``step``, to the horizon."""
+        if step not in self.rungs:
+            lanes = pd.DataFrame(self.states.reshape(len(self.samples), len(STATE_KEYS)), columns=list(STATE_KEYS))
+            lanes["sim.step"] = step
+            lanes["sim.duration"] = self.plan.horizon
+            metrics = MetricSpec(self.plan.band, self.plan.t_max)
+            self.rungs[step] = prepare(self.plan.cfg, lanes, metrics, self.plan.options)
+        return self.rungs[step]
+
+    def depth(self, step: float) -> int:
+        """How many halvings of ``sim.step`` ``step`` is: the rung's priority in the queue (deepest first)."""
+        return round(math.log2(self.plan.step / step))
 
 
 def run_samples(
@@ -279,38 +293,48 @@ def run_samples(
 ) -> tuple[list[dict[str, Any]], int]:
     """Classify ``states`` (rows for ``indices``) on the ensemble: the rows and the sample-steps computed.
 
-    Each round is one ensemble call: first every valid sample at ``sim.step``, then the reruns at half the
-    step of those that did not settle, down to ``plan.smallest_step``. Samples whose index is below
-    ``plan.convergence`` that settle run once more at half the step that settled them (their row gets
-    ``settling_time_half``). ``progress``: a bar of vafts_cosim.console.progress, whose total grows by each
-    round's lanes.
+    Every valid sample first runs at ``sim.step``; one that does not settle runs again at half its step, down
+    to ``plan.smallest_step``, and one whose index is below ``plan.convergence`` that settles runs once more at
+    half the step that settled it (its row gets ``settling_time_half``). Each rerun joins the ensemble's queue
+    (:class:`~vafts_cosim.engines.ensemble.LaneQueue`, deeper rungs first) as soon as its sample's last run is
+    classified, so the rungs overlap and every worker stays busy to the end. ``progress``: a bar of
+    vafts_cosim.console.progress, whose total grows by each run queued.
     """
     progress = progress or console.progress(0, "lane", "fixed_time", delay=0.0, every=math.inf, disable=True)
     samples = {i: Sample(i, np.asarray(x, float)) for i, x in zip(indices, states, strict=True)}
     starts = {i: start_values(s.x0[:3], k, q_ref0) for i, s in samples.items()}
     rows = {i: row(plan, s, starts[i]) for i, s in samples.items() if starts[i]["min_minor_0"] <= minor_tol}
+    valid = [i for i in samples if i not in rows]
+    ladder = Ladder(plan, valid, np.array([samples[i].x0 for i in valid]))
     checking: set[int] = set()  # samples whose half-step run is queued
-    jobs = {i: (s.x0, plan.step) for i, s in samples.items() if i not in rows}
     steps = 0
-    while jobs:
-        progress.total += len(jobs)
-        runs = _round(plan, jobs, progress.update)
-        follow: dict[int, tuple[np.ndarray, float]] = {}
-        for i, o in zip(jobs, runs, strict=True):
-            steps += min(o.steps, o.n_steps)
-            s = samples[i]
-            if i in checking:
-                rows[i]["settling_time_half"] = o.settling_time
-                continue
-            s.runs.append(o)
-            if not o.settled and o.step > plan.smallest_step * (1 + 1e-9):
-                follow[i] = (s.x0, o.step / 2)
-                continue
-            rows[i] = row(plan, s, starts[i]) | {"settling_time_half": math.nan}
-            if o.settled and i < plan.convergence:
-                checking.add(i)
-                follow[i] = (s.x0, o.step / 2)
-        jobs = follow
+    with LaneQueue(plan.options, progress.update) as queue:
+
+        def put(lanes: list[int], step: float) -> None:
+            progress.total += len(lanes)  # before any of them can finish
+            queue.add(ladder.rung(step), lanes, ladder.depth(step))
+
+        if valid:
+            put(list(range(len(valid))), plan.step)
+        for rung, results in queue.finished():
+            h = float(rung.starts.h[0])
+            follow = []
+            for lane, r in results:
+                i, o = valid[lane], Run.of(pd.Series({"sim.step": h, **r}), plan.n_steps(h))
+                steps += min(o.steps, o.n_steps)
+                if i in checking:
+                    rows[i]["settling_time_half"] = o.settling_time
+                    continue
+                samples[i].runs.append(o)
+                if not o.settled and o.step > plan.smallest_step * (1 + 1e-9):
+                    follow.append(lane)
+                    continue
+                rows[i] = row(plan, samples[i], starts[i]) | {"settling_time_half": math.nan}
+                if o.settled and i < plan.convergence:
+                    checking.add(i)
+                    follow.append(lane)
+            if follow:
+                put(follow, h / 2)
     for i in rows:
         rows[i].setdefault("settling_time_half", math.nan)
     return [rows[i] for i in indices], steps
