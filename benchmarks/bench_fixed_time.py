@@ -1,12 +1,16 @@
-"""Fixed-time experiment at scale (issue 10): N sampled initial states through ``vafts-sim``, against one native run.
+"""Fixed-time experiment at scale (issues 10, 21): N sampled states through ``vafts-sim``, against one native run.
 
 Runs the documented command ``vafts-sim experiment=fixed_time experiment.samples=N`` (horizon
 T_max + 1 s, step 2e-5 s, reruns at smaller steps where a sample needs them, every core) in a
 temporary directory and times it from start to exit, compilation and process start-up included
 (the compiled lane kernels are cached on disk, as after any first run). In the same run it times the
 single-run native engine (``simulate`` of paper_q055 at the same step: the fused loop of
-engine=native, every step computed, records kept every 50 steps) and prints one table: wall time,
-sample-steps per second, and their ratio to the single native run. The target: 1,000 states in at most 180 s on 2 cores.
+engine=native, every step computed, records kept every 50 steps) and full vectors of lanes in one
+process (``bench_ensemble.time_lanes``: 64 sampled states, 20,000 steps, the experiment's width), and
+prints one table: wall time, sample-steps per second, their ratio to the single native run, and the
+experiment's sample-steps at the full-vector rate on every core (what a schedule without idle cores or
+part-empty vectors would take) against its wall time. Targets: 1,000 states in at most 180 s (issue 10),
+10,000 in at most 600 s (issue 21), on 2 cores.
 
 Usage: ``.venv/bin/python benchmarks/bench_fixed_time.py [--samples N] [--json PATH] [--keep DIR]``
 (docs/performance.md); ``--keep DIR`` keeps the experiment's directory for ``vafts-report DIR``.
@@ -27,8 +31,20 @@ from typing import Any
 from vafts_cosim.config.compose import load_config
 from vafts_cosim.engines.select import simulate
 
-#: the issue's target for 1,000 states [s]
-TARGET_S = 180.0
+#: the targets [s] by number of states: issue 10's for 1,000, issue 21's for 10,000 (other sizes: issue 10's, scaled)
+TARGETS_S = {1000: 180.0, 10_000: 600.0}
+
+
+def target_s(samples: int) -> float:
+    """The target wall time of ``samples`` states [s]."""
+    return TARGETS_S.get(samples, TARGETS_S[1000] * samples / 1000)
+
+
+def full_vector_us(width: int) -> float:
+    """CPU us per lane-step of full vectors of ``width`` lanes in one process (bench_ensemble.time_lanes)."""
+    from bench_ensemble import lanes_of, time_lanes  # benchmarks/ is this script's directory
+
+    return time_lanes(lanes_of(64), 20_000, width)["cpu_us"]
 
 
 def native_steps_per_s(steps: int = 200_000) -> float:
@@ -72,8 +88,10 @@ def main() -> None:
     with tempfile.TemporaryDirectory() as tmp:
         wall, summary = run_experiment(args.samples, args.workers, args.keep or Path(tmp) / "run")
     load_after = os.getloadavg()
+    lane_us = full_vector_us(int(summary["lane_width"]))
     rate = summary["sample_steps"] / wall
-    cores = os.cpu_count() or 1
+    cores = args.workers or os.cpu_count() or 1
+    ideal = summary["sample_steps"] * lane_us * 1e-6 / cores
     counts = summary["counts"]
     horizon_steps = round(summary["horizon"] / summary["step"])
     result = {
@@ -89,7 +107,10 @@ def main() -> None:
         "ratio_to_native": rate / native,
         "cores": cores,
         "counts": counts,
-        "target_s": TARGET_S * summary["samples"] / 1000,
+        "lane_width": summary["lane_width"],
+        "full_vector_us_per_lane_step": lane_us,
+        "full_vector_wall_s": ideal,
+        "target_s": target_s(summary["samples"]),
         "load_average_before": load_before,
         "load_average_after": load_after,
     }
@@ -98,7 +119,7 @@ def main() -> None:
         f"{result['step_s']:.3g} s ({horizon_steps} steps), {cores} cores; load average "
         f"{load_before[0]:.2f} before, {load_after[0]:.2f} after"
     )
-    print(f"{'what':<52}{'value':>16}")
+    print(f"{'what':<60}{'value':>16}")
     rows = (
         ("wall time of vafts-sim, start to exit [s]", f"{wall:.1f}"),
         ("  of which classifying the samples [s]", f"{summary['wall_time_s']:.1f}"),
@@ -108,9 +129,12 @@ def main() -> None:
         ("steps per second (one native run, one core)", f"{native:,.0f}"),
         ("ensemble over one native run", f"x{rate / native:.2f}"),
         ("  per core", f"x{rate / native / cores:.2f}"),
+        (f"full vectors of {summary['lane_width']} lanes, one process [us/lane-step]", f"{lane_us:.3f}"),
+        (f"  the sample-steps at that rate on {cores} cores [s]", f"{ideal:.1f}"),
+        ("  over the classifying's wall time", f"{ideal / summary['wall_time_s']:.2f}"),
     )
     for what, value in rows:
-        print(f"{what:<52}{value:>16}")
+        print(f"{what:<60}{value:>16}")
     print("classes: " + ", ".join(f"{k} {v}" for k, v in counts.items()))
     ok = wall <= result["target_s"]
     print(f"{'met' if ok else 'MISSED'}: {wall:.1f} s against the target {result['target_s']:.0f} s")

@@ -3,7 +3,9 @@
 from __future__ import annotations
 
 import dataclasses
+import io
 import json
+import re
 import subprocess
 import sys
 from pathlib import Path
@@ -13,19 +15,27 @@ import pandas as pd
 import pytest
 from omegaconf import open_dict
 
+from vafts_cosim import console
 from vafts_cosim.analysis.metrics import settling_time
 from vafts_cosim.config.compose import load_config
+from vafts_cosim.engines.ensemble import MetricSpec, Options, run_lanes
 from vafts_cosim.engines.select import simulate
 from vafts_cosim.errors import ConfigError
 from vafts_cosim.experiments.fixed_time.experiment import (
+    STATE_KEYS,
+    Run,
+    Sample,
     check_experiment,
     counterexamples,
     make_plan,
     objective,
     reference_start,
+    row,
     run_samples,
     shard_indices,
+    start_values,
 )
+from vafts_cosim.experiments.fixed_time.sampler import initial_states
 from vafts_cosim.paper import PAPER_BAND
 from vafts_cosim.results import TABLE
 
@@ -128,6 +138,67 @@ def test_a_horizon_before_the_settling_is_not_settled_and_a_counterexample(cfg, 
     )
     table = pd.DataFrame([r])
     assert len(counterexamples(table, 6.152)) == 1 and objective(table, 0.3) == 0.3
+
+
+def rung_by_rung(cfg, plan, states):
+    """The ladder as one ensemble call per rung, each after the rung before has finished (the reference schedule):
+    per sample its runs, then its row."""
+    samples = [Sample(i, np.asarray(x, float)) for i, x in enumerate(states)]
+    starts = [start_values(s.x0[:3], np.asarray(cfg.plant.k), reference_start(cfg)) for s in samples]
+    rows = {s.index: row(plan, s, starts[s.index]) for s in samples if starts[s.index]["min_minor_0"] <= 0.0}
+    jobs, step = [s for s in samples if s.index not in rows], plan.step
+    metrics = MetricSpec(plan.band, plan.t_max)
+    while jobs:
+        lanes = pd.DataFrame([s.x0 for s in jobs], columns=list(STATE_KEYS))
+        lanes["sim.step"], lanes["sim.duration"] = step, plan.horizon
+        table = run_lanes(plan.cfg, lanes, metrics=metrics, options=plan.options)
+        follow = []
+        for s, (_, r) in zip(jobs, table.iterrows(), strict=True):
+            o = Run.of(r, plan.n_steps(step))
+            if s.index in rows:  # the convergence check
+                rows[s.index]["settling_time_half"] = o.settling_time
+                continue
+            s.runs.append(o)
+            done = o.settled or step <= plan.smallest_step * (1 + 1e-9)
+            if done:
+                rows[s.index] = row(plan, s, starts[s.index]) | {"settling_time_half": np.nan}
+            if not done or (o.settled and s.index < plan.convergence):
+                follow.append(s)
+        jobs, step = follow, step / 2
+    return [rows[i] | {"settling_time_half": rows[i].get("settling_time_half", np.nan)} for i in range(len(states))]
+
+
+@pytest.mark.slow
+def test_the_queued_ladder_gives_the_rows_of_a_ladder_run_rung_by_rung(cfg, plan):
+    # 2 worker processes and shards of one vector each, so that the rungs of different samples overlap
+    states = initial_states(load_config(["experiment=fixed_time", "experiment.samples=40"]).experiment)
+    queued = dataclasses.replace(plan, convergence=6, options=Options(slots=8, periods=200, workers=2))
+    rows, _ = run_samples(queued, list(range(len(states))), states, 0.0, np.asarray(cfg.plant.k), reference_start(cfg))
+    expected = rung_by_rung(cfg, dataclasses.replace(queued, options=Options(workers=1)), states)
+    pd.testing.assert_frame_equal(pd.DataFrame(rows), pd.DataFrame(expected))
+    assert {"settled", "step_unstable", "model_invalid"} <= {r["class"] for r in rows}
+    assert max(r["steps_tried"] for r in rows) == plan.halvings + 1
+
+
+@pytest.mark.slow
+def test_the_progress_total_grows_with_each_rerun_before_it_finishes(cfg, plan):
+    out = io.StringIO()
+    bar = console.LineProgress(0, "lane", "fixed_time", delay=0.0, every=0.0, file=out)
+    # scalar lanes in this process: a shard per lane, so that lanes finish while reruns are queued
+    one = dataclasses.replace(plan, convergence=1, options=Options(width="1", slots=1, periods=500, workers=1))
+    rows, _ = run_samples(
+        one,
+        [0, 1],
+        np.array([SETTLES, NEEDS_HALF]),
+        0.0,
+        np.asarray(cfg.plant.k),
+        reference_start(cfg),
+        progress=bar,
+    )
+    # SETTLES: its run and the convergence check; NEEDS_HALF: its two steps
+    assert bar.n == bar.total == 4 == sum(r["steps_tried"] for r in rows) + 1
+    seen = [tuple(map(int, m.groups())) for m in re.finditer(r"(\d+)/(\d+) lanes", out.getvalue())]
+    assert seen == [(1, 2), (2, 3), (3, 4)]
 
 
 def test_objective_and_counterexamples_of_a_table():

@@ -1055,7 +1055,7 @@ def workers(options: Options) -> Iterator[tuple[int, Callable[[Shard], Future]]]
         raise
 
 
-#: the worker processes of this process, by their number: kept between calls (an experiment's rounds reuse
+#: the worker processes of this process, by their number: kept between calls (an experiment's calls reuse
 #: them, and their compiled kernels), shut down at exit
 _POOLS: dict[int, ProcessPoolExecutor] = {}
 

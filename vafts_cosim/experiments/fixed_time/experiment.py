@@ -260,7 +260,7 @@ def reference_start(cfg: DictConfig) -> np.ndarray:
 @dataclass
 class Ladder:
     """The ensemble plans of a set of samples, one per step of the rerun ladder (made when a sample first needs
-    it), each with every sample as a lane: the kernels and rows of a round of all samples at that step."""
+    it), each with every sample as a lane: one kernel per step, whichever samples share a shard."""
 
     plan: Plan
     samples: list[int]  # the lanes of every rung, in this order
