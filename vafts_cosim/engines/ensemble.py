@@ -979,9 +979,13 @@ class LaneQueue:
         self._stack.__exit__(*exc)
 
     def add(self, plan: Plan, lanes: Sequence[int] | np.ndarray, priority: int = 0) -> None:
-        """Queue ``lanes`` (positions in ``plan``) to run, before every lane of a lower ``priority``."""
+        """Queue ``lanes`` (positions in ``plan``) to run, before every lane of a lower ``priority``; behind the
+        lanes of the same plan and priority still queued, which they join (to fill vectors)."""
         lanes = np.asarray(lanes, dtype=np.intp)
-        if lanes.size:
+        same = [p for p in self.pending if p.plan is plan and p.priority == priority]
+        if same:
+            same[0].lanes = np.concatenate([same[0].lanes, lanes])
+        elif lanes.size:
             self.pending.append(_Pending(priority, self._added, plan, lanes))
             self._added += 1
             self.pending.sort(key=lambda p: (-p.priority, p.order))
@@ -1013,16 +1017,18 @@ class LaneQueue:
             self.running[self._submit(shard)] = plan
 
     def _cut(self) -> tuple[Plan, Shard]:
-        """The next shard: whole vectors of the first pending lanes, about its share of the queued lane-steps."""
-        first = self.pending[0]
+        """The next shard: about its share of the queued lane-steps from the first pending lanes that fill a
+        vector, in whole vectors (the rest waits for lanes to join it); a part of a vector only when no
+        pending lanes fill one."""
+        first = next((p for p in self.pending if p.lanes.size >= p.plan.width), self.pending[0])
         queued = sum(float(p.work.sum()) for p in self.pending)
         share = queued / (self.workers * SHARDS_PER_WORKER)
         w = first.plan.width
-        cum = np.cumsum(first.work)
-        n = min(first.lanes.size, -(-(int(np.searchsorted(cum, share)) + 1) // w) * w)
+        whole = first.lanes.size // w * w or first.lanes.size
+        n = min(whole, -(-(int(np.searchsorted(np.cumsum(first.work), share)) + 1) // w) * w)
         lanes, first.lanes = first.lanes[:n], first.lanes[n:]
         if not first.lanes.size:
-            self.pending.pop(0)
+            self.pending.remove(first)
         return first.plan, first.plan.shard(lanes)
 
 
