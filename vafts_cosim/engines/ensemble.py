@@ -1091,10 +1091,10 @@ def workers(options: Options) -> Iterator[tuple[int, Callable[[Shard], Future]]]
 _POOLS: dict[int, ProcessPoolExecutor] = {}
 
 
-def _pool(workers: int) -> ProcessPoolExecutor:
-    if workers not in _POOLS:
-        _POOLS[workers] = ProcessPoolExecutor(max_workers=workers, mp_context=get_context("spawn"))
-    return _POOLS[workers]
+def _pool(n: int) -> ProcessPoolExecutor:
+    if n not in _POOLS:
+        _POOLS[n] = ProcessPoolExecutor(max_workers=n, mp_context=get_context("spawn"))
+    return _POOLS[n]
 
 
 @atexit.register
