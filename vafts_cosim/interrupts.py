@@ -149,6 +149,18 @@ def handling(handler: Handler, signals: tuple[signal.Signals, ...] = (signal.SIG
             signal.signal(sig, old)  # type: ignore[arg-type]
 
 
+@contextlib.contextmanager
+def signals_kept() -> Iterator[None]:
+    """The process's SIGINT and SIGTERM handlers as they were before the block: ray.init installs a SIGTERM handler
+    that exits at once, which would take a stop request (an interrupted run closes its log) from the app."""
+    saved = {sig: signal.getsignal(sig) for sig in (signal.SIGINT, signal.SIGTERM)}
+    try:
+        yield
+    finally:
+        for sig, handler in saved.items():
+            signal.signal(sig, handler)  # type: ignore[arg-type]
+
+
 _HELD = {signal.SIGINT, signal.SIGTERM}
 
 

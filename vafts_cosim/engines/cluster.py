@@ -26,6 +26,7 @@ import numpy as np
 
 from vafts_cosim.engines.ensemble import SHARDS_PER_WORKER, Plan, run_shard, shard_indices
 from vafts_cosim.errors import ConfigError
+from vafts_cosim.interrupts import signals_kept
 
 #: times Ray runs a shard again after its worker died (a killed process, a lost node)
 RETRIES = 5
@@ -35,14 +36,14 @@ ROOT = Path(__file__).resolve().parents[2]
 
 def run_ray(plan: Plan, lanes: np.ndarray, progress: Callable[[int], None] | None) -> list[tuple[int, dict[str, Any]]]:
     """Every lane of ``lanes`` in shards on the Ray cluster of ``plan.options.address``: (lane index, row)."""
+    local_ray_settings(plan.options.address)
     try:
         import ray
     except ImportError:
         raise ConfigError("ensemble.backend=ray needs Ray: pip install 'vafts-cosim[cluster]'") from None
     started = not ray.is_initialized()
     if started:
-        os.environ.setdefault("RAY_USAGE_STATS_ENABLED", "0")
-        with _signals_kept():
+        with signals_kept():
             ray.init(address=plan.options.address, include_dashboard=False, log_to_driver=False)
     try:
         cpus = int(ray.cluster_resources().get("CPU", 1))
@@ -60,6 +61,20 @@ def run_ray(plan: Plan, lanes: np.ndarray, progress: Callable[[int], None] | Non
     finally:
         if started:
             ray.shutdown()
+
+
+def local_ray_settings(address: str | None) -> None:
+    """This app's Ray settings, set before Ray is first imported (it reads them then): usage stats off, every job's
+    line printed (no deduplication across workers), no colour codes in them when ``NO_COLOR`` is set, and a Ray
+    started here (``address`` null) on 127.0.0.1 only: on Linux Ray binds its servers to every interface and its
+    node to the host's address unless told that the cluster is this machine alone
+    (``RAY_ENABLE_WINDOWS_OR_OSX_CLUSTER=0``, Ray's single-machine mode)."""
+    os.environ.setdefault("RAY_USAGE_STATS_ENABLED", "0")
+    os.environ.setdefault("RAY_DEDUP_LOGS", "0")
+    if "NO_COLOR" in os.environ:
+        os.environ.setdefault("RAY_COLOR_PREFIX", "0")
+    if address is None:
+        os.environ.setdefault("RAY_ENABLE_WINDOWS_OR_OSX_CLUSTER", "0")
 
 
 @contextlib.contextmanager
@@ -84,7 +99,7 @@ def local_cluster(nodes: int = 2, cpus: int = 1, timeout: float = 120.0) -> Iter
         _wait(lambda: _listening(port), timeout, "the Ray head did not listen")
         for _ in range(nodes - 1):
             procs.append(subprocess.Popen([ray_cli, "start", f"--address=127.0.0.1:{port}", *common], **quiet))  # type: ignore[call-overload]
-        with _signals_kept():
+        with signals_kept():
             ray.init(address=f"127.0.0.1:{port}", log_to_driver=False, _node_ip_address="127.0.0.1")
         _wait(lambda: sum(n["Alive"] for n in ray.nodes()) == nodes, timeout, "the Ray nodes did not join")
         yield f"127.0.0.1:{port}"
@@ -92,18 +107,6 @@ def local_cluster(nodes: int = 2, cpus: int = 1, timeout: float = 120.0) -> Iter
         if ray.is_initialized():
             ray.shutdown()
         _stop(procs)
-
-
-@contextlib.contextmanager
-def _signals_kept() -> Iterator[None]:
-    """The process's SIGINT and SIGTERM handlers as they were before: ray.init installs a SIGTERM handler that
-    exits at once, which would take a stop request (an interrupted run closes its log) from the app."""
-    saved = {sig: signal.getsignal(sig) for sig in (signal.SIGINT, signal.SIGTERM)}
-    try:
-        yield
-    finally:
-        for sig, handler in saved.items():
-            signal.signal(sig, handler)
 
 
 def _free_port() -> int:

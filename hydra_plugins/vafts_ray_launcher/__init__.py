@@ -1,0 +1,1 @@
+"""vafts-cosim's Hydra launcher plugin: ``hydra/launcher=ray`` with the app's stop rules (ray_launcher)."""
