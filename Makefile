@@ -46,8 +46,8 @@ fuzz: install fmus
 	$(BIN)/python fuzz/run.py --seconds $(FUZZ_SECONDS)
 
 lint: install
-	$(BIN)/ruff check vafts_cosim tests benchmarks pipelines fuzz
-	$(BIN)/ruff format --check vafts_cosim tests benchmarks pipelines fuzz
+	$(BIN)/ruff check vafts_cosim hydra_plugins tests benchmarks pipelines fuzz
+	$(BIN)/ruff format --check vafts_cosim hydra_plugins tests benchmarks pipelines fuzz
 
 # The paper reproduction, pipelines/dvc.yaml: runs, analysis, reports/. DVC reruns only the stages whose
 # inputs changed (offline: no remote, no pull).

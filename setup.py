@@ -2,6 +2,7 @@
 
 Every folder of vafts_cosim/ (the C sources' folders too) is a package, and so is every folder of the top-level
 conf/ and docs/, shipped inside it as vafts_cosim.conf and vafts_cosim.docs (vafts_cosim.paths finds them there).
+hydra_plugins/vafts_ray_launcher is the app's Hydra launcher plugin (Hydra loads launchers from that namespace only).
 """
 
 from pathlib import Path
@@ -27,7 +28,9 @@ def _mapped_packages() -> list[str]:
 
 setup(
     packages=[
-        *find_namespace_packages(include=["vafts_cosim", "vafts_cosim.*"], exclude=["*__pycache__"]),
+        *find_namespace_packages(
+            include=["vafts_cosim", "vafts_cosim.*", "hydra_plugins.vafts_ray_launcher"], exclude=["*__pycache__"]
+        ),
         *_mapped_packages(),
     ],
     package_dir=MAPPED,

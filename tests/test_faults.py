@@ -43,7 +43,9 @@ from vafts_cosim.run import write_atomically
 
 pytestmark = pytest.mark.slow  # every case starts a console script
 
-LAUNCHERS = ("basic", "joblib", "submitit_local")
+LAUNCHERS = ("basic", "joblib", "submitit_local", "ray")
+#: each launcher's overrides for two jobs at once (Ray: a local Ray of two CPUs, whatever the machine has)
+PARALLEL = {"joblib": ("hydra.launcher.n_jobs=2",), "ray": ("+hydra.launcher.ray.init.num_cpus=2",)}
 
 
 def nothing_written(tmp_path: Path) -> None:
@@ -287,7 +289,7 @@ def test_a_signal_to_the_parent_of_a_multirun_stops_every_job(tmp_path, launcher
     parallel = launcher != "basic"
     durations = "60,60,0.002" if parallel else "0.002,60,60"
     args = ("-m", f"hydra/launcher={launcher}", f"sim.duration={durations}", f"hydra.sweep.dir={sweep}")
-    proc = started("vafts-sim", *args, *(["hydra.launcher.n_jobs=2"] if launcher == "joblib" else []), cwd=tmp_path)
+    proc = started("vafts-sim", *args, *PARALLEL.get(launcher, ()), cwd=tmp_path)
     running = ("0", "1") if parallel else ("1",)
     wait_for(lambda: all(logged(sweep / job / "run.mcap")() for job in running))
     below = descendants(proc.pid)

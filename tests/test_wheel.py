@@ -29,7 +29,7 @@ from vafts_cosim.paths import SOURCE_ROOT
 pytestmark = pytest.mark.slow
 
 #: what the sdist of a fresh clone holds that the build reads
-BUILD_INPUTS = ("pyproject.toml", "setup.py", "README.md", "vafts_cosim", "conf", "docs")
+BUILD_INPUTS = ("pyproject.toml", "setup.py", "README.md", "vafts_cosim", "hydra_plugins", "conf", "docs")
 
 
 def _run(cmd: list[str], cwd: Path, env: dict[str, str], timeout: float = 300) -> subprocess.CompletedProcess[str]:
@@ -73,6 +73,7 @@ def test_wheel_ships_the_configs_and_docs(installed):
     assert {f"vafts_cosim/{c}" for c in conf} <= names
     assert "vafts_cosim/docs/model.md" in names and "vafts_cosim/fmu/c/vafts_fmi2.c" in names
     assert "vafts_cosim/docs/foxglove-layout.json" in names  # the live view's layout (docs/master.md)
+    assert "hydra_plugins/vafts_ray_launcher/ray_launcher.py" in names  # hydra/launcher=ray
     c_sources = {p.relative_to(SOURCE_ROOT).as_posix() for p in (SOURCE_ROOT / "vafts_cosim").rglob("*.[ch]")}
     assert c_sources <= names
 

@@ -159,6 +159,7 @@ def cli() -> None:
     # run says what failed in its own line
     logging.raiseExceptions = False
     plain_when_redirected()
+    register_launchers()
     runs = not (args.help or args.hydra_help or args.cfg or args.info or args.shell_completion)
     if runs:
         path = args.config_path
@@ -272,9 +273,23 @@ def fixed_time(cfg: DictConfig, out_dir: Path, multirun: bool) -> float | None:
 
 
 def own_process(hc: Any) -> bool:
-    """Whether each job of this multirun is a process of its own that the launcher waits for (submitit): an
-    interrupted job then just ends, as its siblings do, and the parent, which had the signal, stops the sweep."""
-    return "submitit" in str(OmegaConf.select(hc, "launcher._target_", default=""))
+    """Whether each job of this multirun is a process of its own that the launcher waits for (submitit, and Ray's
+    through hydra_plugins.vafts_ray_launcher): an interrupted job then just ends, as its siblings do, and the
+    parent, which had the signal, stops the sweep."""
+    target = str(OmegaConf.select(hc, "launcher._target_", default=""))
+    return "submitit" in target or target.startswith("hydra_plugins.vafts_ray_launcher.")
+
+
+def register_launchers() -> None:
+    """This app's Hydra launcher plugin (``hydra/launcher=ray``, when the cluster extra is installed), registered
+    by hand: Hydra's plugin scan does not see the hydra_plugins folder of an editable install."""
+    from hydra.core.plugins import Plugins
+
+    plugins = Plugins.instance()
+    from hydra_plugins.vafts_ray_launcher import ray_launcher
+
+    if ray_launcher.HydraRayLauncher is not None:
+        plugins.register(ray_launcher.RayLauncher)
 
 
 @hydra.main(config_path=str(CONF_DIR), config_name="config", version_base="1.3")

@@ -118,11 +118,22 @@ def descendants(pid: int) -> list[int]:
 
 def stop_runs(pid: int) -> None:
     """SIGTERM to every supervised run below ``pid`` (a process leading its own group: vafts_cosim.supervise),
-    which ends it as ``interrupted`` at its next block, wherever a launcher put its job."""
-    for p in descendants(pid):
-        with contextlib.suppress(OSError):
-            if os.getpgid(p) == p:
+    which ends it as ``interrupted`` at its next block, wherever a launcher put its job. Only the innermost group
+    leaders get it: a launcher's worker that leads a group of its own (Ray's) would pass it on to its run, which
+    would then take the second SIGTERM as a stop at once; one without a run below (an experiment's) takes it."""
+    leaders = [p for p in descendants(pid) if _leads_group(p)]
+    for p in leaders:
+        if not any(_leads_group(q) for q in descendants(p)):
+            with contextlib.suppress(OSError):
                 os.kill(p, signal.SIGTERM)
+
+
+def _leads_group(pid: int) -> bool:
+    """Whether process ``pid`` leads its process group (False once it is gone)."""
+    try:
+        return os.getpgid(pid) == pid
+    except OSError:
+        return False
 
 
 _DEFAULTS: dict[signal.Signals, object] = {signal.SIGINT: signal.default_int_handler, signal.SIGTERM: signal.SIG_DFL}

@@ -70,7 +70,8 @@ class RayLauncher(HydraRayLauncher or object):  # type: ignore[misc]
 
     def launch(self, job_overrides: Sequence[Sequence[str]], initial_job_idx: int) -> Sequence[JobReturn]:
         """Run the jobs, at most as many at once as the cluster has CPUs for; after a SIGINT or SIGTERM to this
-        process no further job starts, and the sweep ends with KeyboardInterrupt once the running ones are done."""
+        process no further job starts, and the sweep ends with KeyboardInterrupt once the running ones are done
+        (vafts_cosim.app.own_process: an interrupted job just ends)."""
         from vafts_cosim.engines.cluster import local_ray_settings
         from vafts_cosim.interrupts import received, signals_kept
 
@@ -98,7 +99,12 @@ class RayLauncher(HydraRayLauncher or object):  # type: ignore[misc]
             if not running:
                 break
             done, _ = ray.wait(list(running), num_returns=1)
-            returns[running.pop(done[0])] = ray.get(done[0])
+            i = running.pop(done[0])
+            try:
+                returns[i] = ray.get(done[0])
+            except Exception:
+                if not received:  # a job that ended by the stop (one of an experiment raises) waits for the others
+                    raise
         if received:
             raise KeyboardInterrupt
         return [r for r in returns if r is not None]
