@@ -109,3 +109,22 @@ def test_the_launchers_local_ray_listens_on_127_0_0_1_only_without_the_dashboard
     heads = [c for c in commands if "dashboard/dashboard.py" in c]
     assert heads and all("--disable-frontend" in c for c in heads), heads
     assert summary(sweep / "0")["status"] == "interrupted"
+
+
+def test_a_sweep_on_a_running_cluster_writes_the_basic_launchers_files_into_the_callers_directory(
+    tmp_path, monkeypatch
+):
+    """A relative sweep directory is the caller's, not the nodes' working directory (that of their ray start)."""
+    from vafts_cosim.engines.cluster import local_cluster
+
+    monkeypatch.delenv("RAY_AUTH_TOKEN", raising=False)  # local_cluster sets a fresh one; monkeypatch undoes it
+    monkeypatch.setenv("RAY_USAGE_STATS_ENABLED", "0")
+    overrides = ("-m", "controller=aftsmc,smc", "sim.duration=0.02", "log.reproducible=true")
+    clean(script("vafts-sim", *overrides, "hydra.sweep.dir=basic", cwd=tmp_path), 0)
+    with local_cluster(nodes=2, cpus=1) as address:  # both nodes stopped whatever happens
+        joined = (f"hydra.launcher.ray.init.address='{address}'", "hydra.sweep.dir=ray")
+        proc = script("vafts-sim", *overrides, "hydra/launcher=ray", *joined, cwd=tmp_path)
+    clean(proc, 0)
+    basic, ray = job_files(tmp_path / "basic"), job_files(tmp_path / "ray")
+    assert {"0/run.mcap", "1/summary.json"} <= set(basic) and sorted(basic) == sorted(ray)
+    assert [n for n in basic if basic[n] != ray[n]] == []

@@ -1,12 +1,15 @@
 """``hydra/launcher=ray``: Hydra's Ray launcher with this app's stop rules (docs/master.md, the cluster extra).
 
-hydra-ray-launcher 1.2.2 runs each job of a sweep as a Ray task. Its ``launch`` submits every job at once and
-starts Ray with ray.init's SIGTERM handler, which exits at once. This subclass keeps the plugin's job body and
-differs in four points: the jobs go out as the cluster's CPUs free up, and none after a stop signal; the parent
-keeps its SIGINT/SIGTERM handlers; a Ray it starts binds 127.0.0.1 only; and a job's worker gives SIGTERM back to
-the job, so that its run stops at a block boundary (Ray's worker handler exits at once and kills the run's child
-while it writes its log). Hydra instantiates launchers from the hydra_plugins package only, hence this package;
-it replaces the plugin's ``hydra/launcher/ray`` config with this one, whose defaults are the app's.
+hydra-ray-launcher 1.2.2 runs each job of a sweep as a Ray task. This subclass keeps the plugin's job body and
+differs where the plugin's ``launch`` and defaults fail this app: its jobs went out all at once, so one could
+start after a stop signal (here: as the cluster's CPUs free up, none after a stop); its ray.init replaced the
+parent's SIGTERM handler with one that exits at once (kept here); a Ray it started listened on every interface
+and ran the dashboard (here: 127.0.0.1 only, no dashboard UI); a job's worker exited at once on SIGTERM and so
+killed the run's child while it wrote its log (here the job takes it); a dead worker's job was retried into the
+same directory (max_retries 0); its object_store_memory default is refused by ray.init when it joins a running
+cluster (Ray's default here); and a relative sweep directory was the nodes' working directory (the caller's
+here). Hydra instantiates launchers from the hydra_plugins package only, hence this package; it replaces the
+plugin's ``hydra/launcher/ray`` config with this one.
 """
 
 import logging
@@ -95,7 +98,7 @@ class RayLauncher(HydraRayLauncher or object):  # type: ignore[misc]
         while waiting or running:
             while waiting and len(running) < slots and not received:
                 i, overrides = waiting.pop(0)
-                running[self._submit(initial_job_idx + i, overrides)] = i
+                running[self._submit(initial_job_idx + i, overrides, sweep_dir.absolute())] = i
             if not running:
                 break
             done, _ = ray.wait(list(running), num_returns=1)
@@ -103,14 +106,15 @@ class RayLauncher(HydraRayLauncher or object):  # type: ignore[misc]
             try:
                 returns[i] = ray.get(done[0])
             except Exception:
-                if not received:  # a job that ended by the stop (one of an experiment raises) waits for the others
+                if not received:  # after a stop, a job that raised (an experiment's) leaves the others to finish
                     raise
         if received:
             raise KeyboardInterrupt
         return [r for r in returns if r is not None]
 
-    def _submit(self, idx: int, overrides: Sequence[str]) -> Any:
-        """Job ``idx`` as a Ray task of ``hydra.launcher.ray.remote`` (as the plugin builds it)."""
+    def _submit(self, idx: int, overrides: Sequence[str], sweep_dir: Path) -> Any:
+        """Job ``idx`` as a Ray task of ``hydra.launcher.ray.remote`` (as the plugin builds it), into ``sweep_dir``
+        as this process sees it: a worker of a running cluster has the working directory of its ``ray start``."""
         import ray
 
         assert self.hydra_context is not None and self.config is not None and self.task_function is not None
@@ -119,6 +123,7 @@ class RayLauncher(HydraRayLauncher or object):  # type: ignore[misc]
         with open_dict(sweep_config):
             sweep_config.hydra.job.id = f"job_id_for_{idx}"
             sweep_config.hydra.job.num = idx
+            sweep_config.hydra.sweep.dir = str(sweep_dir)
         task = ray.remote(**OmegaConf.to_container(self.ray_cfg.remote, resolve=True))(run_hydra_job)
         return task.remote(self.hydra_context, sweep_config, self.task_function, Singleton.get_state())
 
