@@ -14,7 +14,7 @@ import subprocess
 from pathlib import Path
 
 import pytest
-from test_bad_input import clean, logged, script, started, summary, wait_for
+from test_bad_input import clean, logged, one_line, script, started, summary, wait_for
 
 from vafts_cosim.interrupts import descendants
 
@@ -128,3 +128,12 @@ def test_a_sweep_on_a_running_cluster_writes_the_basic_launchers_files_into_the_
     basic, ray = job_files(tmp_path / "basic"), job_files(tmp_path / "ray")
     assert {"0/run.mcap", "1/summary.json"} <= set(basic) and sorted(basic) == sorted(ray)
     assert [n for n in basic if basic[n] != ray[n]] == []
+
+
+def test_an_argument_ray_init_refuses_is_one_line(tmp_path):
+    sweep = tmp_path / "sweep"
+    args = ("-m", "hydra/launcher=ray", "+hydra.launcher.ray.init.bogus=1", f"hydra.sweep.dir={sweep}")
+    proc = script("vafts-sim", *args, cwd=tmp_path)
+    clean(proc, 1)
+    assert one_line(proc) == "vafts-sim: hydra.launcher.ray.init: Unknown keyword argument(s): bogus"
+    assert not [p for p in sweep.iterdir() if p.is_dir()]  # no job started

@@ -76,6 +76,7 @@ class RayLauncher(HydraRayLauncher or object):  # type: ignore[misc]
         process no further job starts, and the sweep ends with KeyboardInterrupt once the running ones are done
         (vafts_cosim.app.own_process: an interrupted job just ends)."""
         from vafts_cosim.engines.cluster import local_ray_settings
+        from vafts_cosim.errors import ConfigError, fail
         from vafts_cosim.interrupts import received, signals_kept
 
         assert self.config is not None
@@ -89,7 +90,10 @@ class RayLauncher(HydraRayLauncher or object):  # type: ignore[misc]
         sweep_dir.mkdir(parents=True, exist_ok=True)
         log.info(f"Ray Launcher is launching {len(job_overrides)} jobs, sweep output dir: {sweep_dir}")
         with signals_kept():
-            start_ray(self.ray_cfg.init)
+            try:
+                start_ray(self.ray_cfg.init)
+            except (ValueError, TypeError, RuntimeError, ConnectionError) as exc:  # ray.init refuses its arguments
+                fail("vafts-sim", ConfigError(f"hydra.launcher.ray.init: {exc}"))
         cpus = float(self.ray_cfg.remote.get("num_cpus") or 1)
         slots = max(1, int(ray.cluster_resources().get("CPU", 1) // cpus))
         returns: list[JobReturn | None] = [None] * len(job_overrides)
