@@ -16,6 +16,7 @@ import numpy as np
 import pytest
 from fmpy.ssp.ssd import read_ssd
 from master_support import NATIVE, cli, run_outputs
+from test_bad_input import PARALLEL
 
 from vafts_cosim.app import HYDRA_FLAGS, hydra_args
 from vafts_cosim.config.compose import load_config
@@ -161,8 +162,9 @@ def test_ctrl_c_stops_a_sweep_and_keeps_the_finished_runs(tmp_path):
 
 
 @pytest.mark.slow
-def test_ctrl_c_of_a_parallel_sweep_lets_the_running_jobs_close_their_logs(tmp_path):
-    launcher = ("hydra/launcher=joblib", "hydra.launcher.n_jobs=2")
+@pytest.mark.parametrize("name", ["joblib", "ray"])
+def test_ctrl_c_of_a_parallel_sweep_lets_the_running_jobs_close_their_logs(tmp_path, name):
+    launcher = (f"hydra/launcher={name}", *PARALLEL[name])
     sweep = tmp_path / "sweep"
     args = ("-m", *launcher, "sim.duration=60,60,0.02", f"hydra.sweep.dir={sweep}")
     proc = ctrl_c(tmp_path, *args, once=(sweep / "0/run.mcap", sweep / "1/run.mcap"))  # both jobs running

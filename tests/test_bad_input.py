@@ -32,6 +32,8 @@ BIN = Path(sys.executable).parent
 SHORT = ("sim.duration=0.002",)
 NATIVE_GRAPH = ("engine=master", "graph=paper_native")
 ENGINES = {"native": ("engine=native", "engine.chunk=200"), "master": NATIVE_GRAPH}
+#: a parallel launcher's overrides for two jobs at once (Ray: a local Ray of two CPUs, whatever the machine has)
+PARALLEL = {"joblib": ("hydra.launcher.n_jobs=2",), "ray": ("+hydra.launcher.ray.init.num_cpus=2",)}
 
 
 def script(name: str, *args: str, cwd: Path, env: dict[str, str] | None = None) -> subprocess.CompletedProcess[str]:

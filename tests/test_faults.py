@@ -22,6 +22,7 @@ from conftest import build_gain_fmu
 from test_bad_input import (
     BIN,
     NATIVE_GRAPH,
+    PARALLEL,
     SHORT,
     clean,
     finished_log,
@@ -44,8 +45,6 @@ from vafts_cosim.run import write_atomically
 pytestmark = pytest.mark.slow  # every case starts a console script
 
 LAUNCHERS = ("basic", "joblib", "submitit_local", "ray")
-#: each launcher's overrides for two jobs at once (Ray: a local Ray of two CPUs, whatever the machine has)
-PARALLEL = {"joblib": ("hydra.launcher.n_jobs=2",), "ray": ("+hydra.launcher.ray.init.num_cpus=2",)}
 
 
 def nothing_written(tmp_path: Path) -> None:
