@@ -34,11 +34,14 @@ log = logging.getLogger(__name__)
 
 
 def run_hydra_job(*args: Any) -> JobReturn:
-    """The plugin's job body in a Ray worker, with SIGTERM at its default meanwhile: the job's run then takes it
-    as a stop request (vafts_cosim.interrupts.handling leaves a handler of Ray's alone)."""
+    """The plugin's job body in a Ray worker, with SIGTERM as Ctrl-C meanwhile (the worker holds SIGINT back):
+    a run takes it as a stop request (vafts_cosim.interrupts.handling leaves a handler of Ray's alone), an
+    experiment of many lanes ends ``interrupted`` with the lanes it finished."""
     from hydra_plugins.hydra_ray_launcher._launcher_util import _run_job  # imports ray
 
-    previous = signal.signal(signal.SIGTERM, signal.SIG_DFL)
+    from vafts_cosim.interrupts import interrupt
+
+    previous = signal.signal(signal.SIGTERM, interrupt)
     try:
         return _run_job(*args)
     finally:
