@@ -1,4 +1,4 @@
-"""ensemble.backend=ray on a two-node Ray cluster of this machine (127.0.0.1 only): the local table, a killed worker."""
+"""ensemble.backend=ray on a two-node Ray cluster of this machine (nodes at 127.0.0.1): the local table, lost shards."""
 
 from __future__ import annotations
 
@@ -39,7 +39,7 @@ def _kill_a_shard(killed: threading.Event) -> None:
 @pytest.mark.slow
 def test_the_ray_backend_gives_the_local_table_also_when_a_worker_is_killed(monkeypatch):
     monkeypatch.setenv("RAY_USAGE_STATS_ENABLED", "0")
-    monkeypatch.delenv("RAY_AUTH_TOKEN", raising=False)  # local_cluster sets a fresh one; monkeypatch undoes it
+    monkeypatch.delenv("RAY_AUTH_TOKEN", raising=False)  # local_cluster sets its own; monkeypatch undoes it
     rng = np.random.default_rng(11)
     lanes = pd.DataFrame({"scenario.q0[2]": 0.45 + 0.2 * rng.random(96), "scenario.qd0[0]": rng.random(96) - 0.5})
     cfg = load_config(["sim.duration=2.0"])

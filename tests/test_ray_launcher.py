@@ -117,7 +117,7 @@ def test_a_sweep_on_a_running_cluster_writes_the_basic_launchers_files_into_the_
     """A relative sweep directory is the caller's, not the nodes' working directory (that of their ray start)."""
     from vafts_cosim.engines.cluster import local_cluster
 
-    monkeypatch.delenv("RAY_AUTH_TOKEN", raising=False)  # local_cluster sets a fresh one; monkeypatch undoes it
+    monkeypatch.delenv("RAY_AUTH_TOKEN", raising=False)  # local_cluster sets its own; monkeypatch undoes it
     monkeypatch.setenv("RAY_USAGE_STATS_ENABLED", "0")
     overrides = ("-m", "controller=aftsmc,smc", "sim.duration=0.02", "log.reproducible=true")
     clean(script("vafts-sim", *overrides, "hydra.sweep.dir=basic", cwd=tmp_path), 0)

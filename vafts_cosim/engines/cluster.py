@@ -32,6 +32,9 @@ from vafts_cosim.interrupts import signals_kept
 RETRIES = 5
 #: the directory holding this package, on the nodes' PYTHONPATH of a local cluster
 ROOT = Path(__file__).resolve().parents[2]
+#: the auth token of this process's local clusters: one per process, since Ray's driver reads the token once
+#: (a second cluster with a fresh one refused the driver's connection: InvalidAuthToken)
+TOKEN = secrets.token_hex(32)
 
 
 def run_ray(plan: Plan, lanes: np.ndarray, progress: Callable[[int], None] | None) -> list[tuple[int, dict[str, Any]]]:
@@ -79,13 +82,15 @@ def local_ray_settings(address: str | None) -> None:
 
 @contextlib.contextmanager
 def local_cluster(nodes: int = 2, cpus: int = 1, timeout: float = 120.0) -> Iterator[str]:
-    """A Ray cluster of ``nodes`` nodes of ``cpus`` CPUs on this machine, every one bound to 127.0.0.1, no dashboard,
-    usage stats off, a fresh auth token (set in this process for the driver); yields its address. The nodes are
-    this process's children (``ray start --block``), stopped by their process groups whatever happens."""
+    """A Ray cluster of ``nodes`` nodes of ``cpus`` CPUs on this machine, each started with
+    ``--node-ip-address=127.0.0.1`` (Ray 2.61 still listens on every interface with several nodes, its single-machine
+    mode takes one only), no dashboard, usage stats off, an auth token (:data:`TOKEN`, set in this process for the
+    driver); yields its address. The nodes are this process's children (``ray start --block``), stopped by their
+    process groups whatever happens."""
     import ray  # the cluster extra
 
     port = _free_port()
-    os.environ["RAY_AUTH_TOKEN"] = secrets.token_hex(32)
+    os.environ["RAY_AUTH_TOKEN"] = TOKEN
     os.environ["RAY_USAGE_STATS_ENABLED"] = "0"
     env = os.environ | {"PYTHONPATH": os.pathsep.join(filter(None, [str(ROOT), os.environ.get("PYTHONPATH")]))}
     common = ["--node-ip-address=127.0.0.1", f"--num-cpus={cpus}", "--block", "--disable-usage-stats"]
