@@ -118,11 +118,22 @@ def descendants(pid: int) -> list[int]:
 
 def stop_runs(pid: int) -> None:
     """SIGTERM to every supervised run below ``pid`` (a process leading its own group: vafts_cosim.supervise),
-    which ends it as ``interrupted`` at its next block, wherever a launcher put its job."""
-    for p in descendants(pid):
-        with contextlib.suppress(OSError):
-            if os.getpgid(p) == p:
+    which ends it as ``interrupted`` at its next block, wherever a launcher put its job. Only the innermost group
+    leaders get it: a launcher's worker that leads a group of its own (Ray's) would pass it on to its run, which
+    would then take the second SIGTERM as a stop at once; one without a run below (an experiment's) takes it."""
+    leaders = [p for p in descendants(pid) if _leads_group(p)]
+    for p in leaders:
+        if not any(_leads_group(q) for q in descendants(p)):
+            with contextlib.suppress(OSError):
                 os.kill(p, signal.SIGTERM)
+
+
+def _leads_group(pid: int) -> bool:
+    """Whether process ``pid`` leads its process group (False once it is gone)."""
+    try:
+        return os.getpgid(pid) == pid
+    except OSError:
+        return False
 
 
 _DEFAULTS: dict[signal.Signals, object] = {signal.SIGINT: signal.default_int_handler, signal.SIGTERM: signal.SIG_DFL}
@@ -147,6 +158,18 @@ def handling(handler: Handler, signals: tuple[signal.Signals, ...] = (signal.SIG
     finally:
         for sig, old in taken.items():
             signal.signal(sig, old)  # type: ignore[arg-type]
+
+
+@contextlib.contextmanager
+def signals_kept() -> Iterator[None]:
+    """The process's SIGINT and SIGTERM handlers as they were before the block: ray.init installs a SIGTERM handler
+    that exits at once, which would take a stop request (an interrupted run closes its log) from the app."""
+    saved = {sig: signal.getsignal(sig) for sig in (signal.SIGINT, signal.SIGTERM)}
+    try:
+        yield
+    finally:
+        for sig, handler in saved.items():
+            signal.signal(sig, handler)  # type: ignore[arg-type]
 
 
 _HELD = {signal.SIGINT, signal.SIGTERM}

@@ -19,58 +19,70 @@ import sys
 import tempfile
 import time
 from collections.abc import Callable, Iterator
+from concurrent.futures import Future
 from pathlib import Path
-from typing import Any
 
-import numpy as np
-
-from vafts_cosim.engines.ensemble import SHARDS_PER_WORKER, Plan, run_shard, shard_indices
+from vafts_cosim.engines.ensemble import Options, Shard, run_shard
 from vafts_cosim.errors import ConfigError
+from vafts_cosim.interrupts import signals_kept
 
 #: times Ray runs a shard again after its worker died (a killed process, a lost node)
 RETRIES = 5
 #: the directory holding this package, on the nodes' PYTHONPATH of a local cluster
 ROOT = Path(__file__).resolve().parents[2]
+#: the auth token of this process's local clusters: one per process, since Ray's driver reads the token once
+#: (a second cluster with a fresh one refused the driver's connection: InvalidAuthToken)
+TOKEN = secrets.token_hex(32)
 
 
-def run_ray(plan: Plan, lanes: np.ndarray, progress: Callable[[int], None] | None) -> list[tuple[int, dict[str, Any]]]:
-    """Every lane of ``lanes`` in shards on the Ray cluster of ``plan.options.address``: (lane index, row)."""
+@contextlib.contextmanager
+def ray_workers(options: Options) -> Iterator[tuple[int, Callable[[Shard], Future]]]:
+    """``(workers, submit)`` on the Ray cluster of ``options.address`` (a local Ray for the run if null):
+    ``submit(shard)`` runs :func:`run_shard` as a task of one CPU, a future of its result. Workers: the
+    cluster's CPUs unless ``options.workers``."""
+    local_ray_settings(options.address)
     try:
         import ray
     except ImportError:
         raise ConfigError("ensemble.backend=ray needs Ray: pip install 'vafts-cosim[cluster]'") from None
     started = not ray.is_initialized()
     if started:
-        os.environ.setdefault("RAY_USAGE_STATS_ENABLED", "0")
-        with _signals_kept():
-            ray.init(address=plan.options.address, include_dashboard=False, log_to_driver=False)
+        with signals_kept():
+            ray.init(address=options.address, include_dashboard=False, log_to_driver=False)
     try:
         cpus = int(ray.cluster_resources().get("CPU", 1))
-        parts = (plan.options.workers or cpus) * SHARDS_PER_WORKER
         task = ray.remote(num_cpus=1, max_retries=RETRIES)(run_shard)
-        pending = [task.remote(plan.shard(p)) for p in shard_indices(lanes, parts, plan.width)]
-        out: list[tuple[int, dict[str, Any]]] = []
-        while pending:
-            done, pending = ray.wait(pending, num_returns=1)
-            rows, _ = ray.get(done[0])
-            out += rows
-            if progress is not None:
-                progress(len(rows))
-        return out
+        yield options.workers or cpus, lambda shard: task.remote(shard).future()
     finally:
         if started:
             ray.shutdown()
 
 
+def local_ray_settings(address: str | None) -> None:
+    """This app's Ray settings, set before Ray is first imported (it reads them then): usage stats off, every job's
+    line printed (no deduplication across workers), no colour codes in them when ``NO_COLOR`` is set, and a Ray
+    started here (``address`` null) on 127.0.0.1 only: on Linux Ray binds its servers to every interface and its
+    node to the host's address unless told that the cluster is this machine alone
+    (``RAY_ENABLE_WINDOWS_OR_OSX_CLUSTER=0``, Ray's single-machine mode)."""
+    os.environ.setdefault("RAY_USAGE_STATS_ENABLED", "0")
+    os.environ.setdefault("RAY_DEDUP_LOGS", "0")
+    if "NO_COLOR" in os.environ:
+        os.environ.setdefault("RAY_COLOR_PREFIX", "0")
+    if address is None:
+        os.environ.setdefault("RAY_ENABLE_WINDOWS_OR_OSX_CLUSTER", "0")
+
+
 @contextlib.contextmanager
 def local_cluster(nodes: int = 2, cpus: int = 1, timeout: float = 120.0) -> Iterator[str]:
-    """A Ray cluster of ``nodes`` nodes of ``cpus`` CPUs on this machine, every one bound to 127.0.0.1, no dashboard,
-    usage stats off, a fresh auth token (set in this process for the driver); yields its address. The nodes are
-    this process's children (``ray start --block``), stopped by their process groups whatever happens."""
+    """A Ray cluster of ``nodes`` nodes of ``cpus`` CPUs on this machine, each started with
+    ``--node-ip-address=127.0.0.1`` (Ray 2.61 still listens on every interface with several nodes, its single-machine
+    mode takes one only), no dashboard, usage stats off, an auth token (:data:`TOKEN`, set in this process for the
+    driver); yields its address. The nodes are this process's children (``ray start --block``), stopped by their
+    process groups whatever happens."""
     import ray  # the cluster extra
 
     port = _free_port()
-    os.environ["RAY_AUTH_TOKEN"] = secrets.token_hex(32)
+    os.environ["RAY_AUTH_TOKEN"] = TOKEN
     os.environ["RAY_USAGE_STATS_ENABLED"] = "0"
     env = os.environ | {"PYTHONPATH": os.pathsep.join(filter(None, [str(ROOT), os.environ.get("PYTHONPATH")]))}
     common = ["--node-ip-address=127.0.0.1", f"--num-cpus={cpus}", "--block", "--disable-usage-stats"]
@@ -84,7 +96,7 @@ def local_cluster(nodes: int = 2, cpus: int = 1, timeout: float = 120.0) -> Iter
         _wait(lambda: _listening(port), timeout, "the Ray head did not listen")
         for _ in range(nodes - 1):
             procs.append(subprocess.Popen([ray_cli, "start", f"--address=127.0.0.1:{port}", *common], **quiet))  # type: ignore[call-overload]
-        with _signals_kept():
+        with signals_kept():
             ray.init(address=f"127.0.0.1:{port}", log_to_driver=False, _node_ip_address="127.0.0.1")
         _wait(lambda: sum(n["Alive"] for n in ray.nodes()) == nodes, timeout, "the Ray nodes did not join")
         yield f"127.0.0.1:{port}"
@@ -92,18 +104,6 @@ def local_cluster(nodes: int = 2, cpus: int = 1, timeout: float = 120.0) -> Iter
         if ray.is_initialized():
             ray.shutdown()
         _stop(procs)
-
-
-@contextlib.contextmanager
-def _signals_kept() -> Iterator[None]:
-    """The process's SIGINT and SIGTERM handlers as they were before: ray.init installs a SIGTERM handler that
-    exits at once, which would take a stop request (an interrupted run closes its log) from the app."""
-    saved = {sig: signal.getsignal(sig) for sig in (signal.SIGINT, signal.SIGTERM)}
-    try:
-        yield
-    finally:
-        for sig, handler in saved.items():
-            signal.signal(sig, handler)
 
 
 def _free_port() -> int:
