@@ -110,6 +110,11 @@ stages:
         - vafts_cosim/fmu/catalog.py
         - vafts_cosim/fmu/model_description.py
         - vafts_cosim/fmu/spec.py
+        - vafts_cosim/hil/__init__.py
+        - vafts_cosim/hil/c
+        - vafts_cosim/hil/compiled.py
+        - vafts_cosim/hil/protocol.py
+        - vafts_cosim/hil/realtime.py
         - vafts_cosim/interrupts.py
         - vafts_cosim/layout.py
         - vafts_cosim/log

@@ -264,7 +264,7 @@ def gain_search(cfg: DictConfig, out_dir: Path, multirun: bool, overrides: list[
     except (ConfigError, RunDirError) as exc:
         not_run(exc, multirun)
         return
-    say(summary["table"])
+    say(summary["table"], record=not cfg.log.reproducible)
     say(result_line(summary, out_dir), record=not cfg.log.reproducible)
 
 
