@@ -17,6 +17,15 @@ from pathlib import Path
 from typing import Any, NoReturn
 
 import hydra
+from hydra._internal.hydra import Hydra
+from hydra._internal.utils import (
+    create_automatic_config_search_path,
+    detect_calling_file_or_module_from_task_function,
+    detect_task_name,
+    run_and_report,
+)
+from hydra.core.config_search_path import ConfigSearchPath, SearchPathQuery
+from hydra.core.global_hydra import GlobalHydra
 from hydra.core.hydra_config import HydraConfig
 from hydra.core.override_parser.overrides_parser import OverridesParser
 from hydra.experimental.callback import Callback
@@ -24,7 +33,8 @@ from hydra.types import RunMode
 from omegaconf import DictConfig, OmegaConf
 
 from vafts_cosim import rundir
-from vafts_cosim.config.compose import CONF_DIR, check_overrides
+from vafts_cosim.config.compose import CONF_DIR, check_overrides, readable
+from vafts_cosim.config.validate import validate
 from vafts_cosim.console import plain_when_redirected, say
 from vafts_cosim.controllers.task_space import POSITION_UNITS
 from vafts_cosim.errors import ConfigError, RunDirError, fail
@@ -160,6 +170,8 @@ def cli() -> None:
     logging.raiseExceptions = False
     plain_when_redirected()
     runs = not (args.help or args.hydra_help or args.cfg or args.info or args.shell_completion)
+    if runs and not args.multirun and args.experimental_rerun is None and single_run(args):
+        return
     if runs:
         path = args.config_path
         try:
@@ -180,6 +192,69 @@ def cli() -> None:
         except KeyboardInterrupt:
             print("vafts-sim: interrupted; the runs that finished are kept", file=sys.stderr)
             sys.exit(EXIT_CODES["interrupted"])
+
+
+class ComposedOnce(Hydra):
+    """Hydra's app whose run takes the config composed (and checked) before it, instead of composing it again."""
+
+    composed: DictConfig | None = None
+
+    def compose_config(self, config_name: str | None, overrides: list[str], run_mode: RunMode, **kwargs: Any) -> Any:
+        if self.composed is not None and run_mode == RunMode.RUN:
+            return self.composed
+        return super().compose_config(config_name, overrides, run_mode, **kwargs)
+
+
+def search_path(args: argparse.Namespace) -> ConfigSearchPath:
+    """Hydra's config search path for ``args`` (``--config-path`` relative to this file, ``--config-dir`` first),
+    as ``hydra.main`` makes it."""
+    path = create_automatic_config_search_path(
+        *task_origin(), str(CONF_DIR) if args.config_path is None else args.config_path
+    )
+    if args.config_dir is not None:
+        if not Path(args.config_dir).is_dir():
+            raise ConfigError(f"--config-dir {Path(args.config_dir)} is not a directory")
+        where = f"file://{os.path.abspath(args.config_dir)}"
+        path.prepend(provider="command-line", path=where, anchor=SearchPathQuery(provider="schema"))
+    return path
+
+
+def single_run(args: argparse.Namespace) -> bool:
+    """A single run of a config composed once: Hydra's ``--run`` (``hydra._internal.utils._run_hydra``, hydra-core
+    1.3, pinned) with the pre-check on the very config it runs, where Hydra alone would compose it twice (its run
+    mode, then the run) beside the pre-check's own composition. A config error is its one line.
+
+    False, with nothing done, for a config that asks for a multirun itself (``hydra.mode=MULTIRUN``).
+    """
+    name = args.config_name or "config"
+    try:
+        app = ComposedOnce.create_main_hydra2(detect_task_name(*task_origin()), search_path(args))
+        with readable():
+            cfg = app.compose_config(name, args.overrides, run_mode=RunMode.RUN, with_log_configuration=True)
+        if cfg.hydra.mode == RunMode.MULTIRUN:
+            GlobalHydra.instance().clear()
+            return False
+        validate(cfg)
+        wiring(cfg)
+    except ConfigError as exc:
+        fail("vafts-sim", exc)
+    if cfg.hydra.mode is None:  # as Hydra's ``--run`` does, by the override it adds
+        cfg.hydra.mode = RunMode.RUN
+        cfg.hydra.overrides.hydra.append("hydra.mode=RUN")
+    app.composed = cfg
+    try:
+        run_and_report(lambda: app.run(config_name=name, task_function=main, overrides=args.overrides))
+    except KeyboardInterrupt:
+        print("vafts-sim: interrupted; the runs that finished are kept", file=sys.stderr)
+        sys.exit(EXIT_CODES["interrupted"])
+    finally:
+        GlobalHydra.instance().clear()
+    return True
+
+
+def task_origin() -> tuple[str | None, str | None]:
+    """The file or module of the app's task function, from which Hydra names the job (``app``) and finds conf/."""
+    return detect_calling_file_or_module_from_task_function(main)
 
 
 def sweep() -> None:

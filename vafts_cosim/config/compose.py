@@ -112,16 +112,23 @@ def load_config(
 ) -> DictConfig:
     """Compose ``conf/config.yaml`` (or ``config_name`` in ``config_dir``) with Hydra overrides, outside the
     app's composition (tests, scripts, builds, the app's pre-check), and check it (vafts_cosim.config.validate)."""
-    with _apart_from_app(), initialize_config_dir(config_dir=str(config_dir), version_base="1.3"):
-        try:
-            cfg = compose(config_name=config_name, overrides=list(overrides or []))
-        except ConfigCompositionException as exc:
-            raise ConfigError(explain(exc)) from exc
-        except yaml.YAMLError as exc:
-            raise ConfigError(yaml_problem(exc)) from exc
-        except OverrideParseException as exc:
-            raise ConfigError(override_problem(exc)) from exc
+    with _apart_from_app(), initialize_config_dir(config_dir=str(config_dir), version_base="1.3"), readable():
+        cfg = compose(config_name=config_name, overrides=list(overrides or []))
     return validate(cfg)
+
+
+@contextlib.contextmanager
+def readable() -> Iterator[None]:
+    """Hydra's composition errors (a bad key or option, YAML it cannot read, an override it cannot parse) as one
+    :class:`~vafts_cosim.errors.ConfigError` line each: :func:`load_config`'s and the app's single run's."""
+    try:
+        yield
+    except ConfigCompositionException as exc:
+        raise ConfigError(explain(exc)) from exc
+    except yaml.YAMLError as exc:
+        raise ConfigError(yaml_problem(exc)) from exc
+    except OverrideParseException as exc:
+        raise ConfigError(override_problem(exc)) from exc
 
 
 def yaml_problem(exc: yaml.YAMLError) -> str:

@@ -93,11 +93,16 @@ def unknown_key(key: str, prefix: str, valid: list[str], what: str) -> str:
     return f"unknown key {key} ({what}{hint}); valid keys at {prefix[:-1] or '<root>'}: {', '.join(valid)}"
 
 
+#: the root key of Hydra's own config, in a config composed for a run (``return_hydra_config``)
+HYDRA_NODE = "hydra"
+
+
 def _walk(node: DictConfig, schema: type, prefix: str, out: list[str]) -> None:
     """Append the problems of ``node`` (a config of dataclass ``schema`` at ``prefix``) to ``out``."""
     fields = list(_fields(schema))
     valid = sorted(f.name for f, _, _ in fields)
-    out.extend(unknown_key(f"{prefix}{k}", prefix, valid, "no code reads it") for k in node if k not in valid)
+    own = {HYDRA_NODE} if not prefix else set()  # Hydra's node of a config composed for a run: Hydra checks it
+    out.extend(unknown_key(f"{prefix}{k}", prefix, valid, "no code reads it") for k in node if k not in {*valid, *own})
     for f, tp, _ in fields:
         key = f"{prefix}{f.name}"
         value = node.get(f.name)
