@@ -59,7 +59,9 @@ class Decimate:
         keep = ks % self.every == 0
         if last:
             keep[-1] = True
-        if keep.any():
+        if keep.all():  # log.every=1: the block as it is, not a copy
+            self.sink.write(ks, rows)
+        elif keep.any():
             self.sink.write(ks[keep], rows[keep])
 
 

@@ -113,17 +113,22 @@ class RowLayout:
             at += MESSAGE_HEAD.itemsize + len(data)
         return cls(tuple(channels), np.concatenate(parts), tuple(starts), fields.dtype(at), *fields.groups())
 
+    def rows(self, n: int) -> np.ndarray:
+        """``(n, width)`` bytes, each row the template."""
+        return np.tile(self.template, (n, 1))
+
     @property
     def width(self) -> int:
         """Bytes of one record's messages."""
         return len(self.template)
 
-    def fill(self, seq: np.ndarray, ns: np.ndarray, rows: np.ndarray) -> np.ndarray:
-        """``(n, width)`` bytes: the Message records of ``rows`` at times ``ns`` [ns] with sequence numbers ``seq``."""
+    def fill(self, seq: np.ndarray, ns: np.ndarray, rows: np.ndarray, raw: np.ndarray | None = None) -> np.ndarray:
+        """``(n, width)`` bytes: the Message records of ``rows`` at times ``ns`` [ns] with sequence numbers ``seq``;
+        written into ``raw`` when given: contiguous rows that hold the template already (:meth:`rows`), of which
+        only the record's fields change."""
         n = len(ns)
-        out = np.empty(n, self.dtype)
-        raw = out.view(np.uint8).reshape(n, self.width)
-        raw[:] = self.template
+        raw = self.rows(n) if raw is None else raw
+        out = raw.reshape(-1).view(self.dtype)
         for name, first, count in self.floats:
             out[name] = rows[:, first : first + count]
         sec, nsec = np.divmod(ns, 1_000_000_000)
@@ -186,14 +191,15 @@ class _Fields:
 
 def index_records(channels: Sequence[int], ns: np.ndarray, offsets: np.ndarray) -> bytes:
     """The MessageIndex record of each channel: ``offsets[i, c]`` is message (i, c)'s offset in the chunk."""
-    n = len(ns)
-    out = []
-    for c, channel in enumerate(channels):
-        head = np.zeros(1, INDEX_HEAD)
-        head["op"], head["len"], head["channel"], head["size"] = Opcode.MESSAGE_INDEX, 6 + 16 * n, channel, 16 * n
-        pairs = np.column_stack([ns, offsets[:, c]]).astype("<u8")
-        out += [head.tobytes(), pairs.tobytes()]
-    return b"".join(out)
+    n, m = len(ns), len(channels)
+    head = np.zeros(m, INDEX_HEAD)
+    head["op"], head["len"], head["channel"], head["size"] = Opcode.MESSAGE_INDEX, 6 + 16 * n, channels, 16 * n
+    pairs = np.empty((m, n, 2), "<u8")
+    pairs[:, :, 0], pairs[:, :, 1] = ns, offsets.T
+    out = np.empty((m, INDEX_HEAD.itemsize + 16 * n), np.uint8)
+    out[:, : INDEX_HEAD.itemsize] = head.view(np.uint8).reshape(m, INDEX_HEAD.itemsize)
+    out[:, INDEX_HEAD.itemsize :] = pairs.view(np.uint8).reshape(m, 16 * n)
+    return out.tobytes()
 
 
 #: the size a chunk of messages grows to before it is written (uncompressed): the records of several blocks, so
@@ -208,39 +214,47 @@ ZSTD_LEVEL = -3
 
 
 class BulkChunks:
-    """Writes blocks of records as the messages of a :class:`RowLayout`, row by row in time order, as chunks."""
+    """Writes blocks of records as the messages of a :class:`RowLayout`, row by row in time order, as chunks.
+
+    The pending records' messages are filled in place into one buffer of templates (its constant bytes are written
+    once), which grows as a block needs it."""
 
     def __init__(self, writer: Writer, layout: RowLayout) -> None:
         self.state, self.layout = WriterState(writer), layout
         self.compressor = zstandard.ZstdCompressor(level=ZSTD_LEVEL)
-        self.pending: list[tuple[np.ndarray, np.ndarray]] = []
-        self.pending_bytes = 0
         self.per_chunk = max(1, max(self.state.chunk_size, BULK_CHUNK) // layout.width)
+        self.buffer = layout.rows(self.per_chunk)
+        self.times: list[np.ndarray] = []
+        self.count = 0
 
     def write(self, seq: np.ndarray, ns: np.ndarray, rows: np.ndarray) -> None:
         """The messages of records ``rows`` at times ``ns`` [ns], sequence numbers ``seq``, on every channel;
         written once a chunk's worth is pending (:meth:`flush` writes the rest)."""
-        if len(ns) == 0:
+        n = len(ns)
+        if n == 0:
             return
-        data = self.layout.fill(seq, ns, rows)
-        self.pending.append((data, ns))
-        self.pending_bytes += data.nbytes
-        if self.pending_bytes >= BULK_CHUNK:
+        if self.count + n > len(self.buffer):
+            grown = self.layout.rows(max(2 * len(self.buffer), self.count + n))
+            grown[: self.count] = self.buffer[: self.count]
+            self.buffer = grown
+        self.layout.fill(seq, ns, rows, self.buffer[self.count : self.count + n])
+        self.times.append(ns)
+        self.count += n
+        if self.count * self.layout.width >= BULK_CHUNK:
             self.flush()
 
     def flush(self) -> None:
         """Write the pending records as chunks of up to ``BULK_CHUNK`` bytes, with the statistics of their messages."""
-        if not self.pending:
+        if not self.count:
             return
-        data = np.concatenate([d for d, _ in self.pending])
-        ns = np.concatenate([t for _, t in self.pending])
-        self.pending, self.pending_bytes = [], 0
-        n, width, channels = len(ns), self.layout.width, self.layout.channels
+        n, width, channels = self.count, self.layout.width, self.layout.channels
+        data, ns = self.buffer[:n], np.concatenate(self.times)
         self.state.flush()
         for a in range(0, n, self.per_chunk):
             b = min(n, a + self.per_chunk)
             offsets = np.arange(b - a)[:, None] * width + np.asarray(self.layout.starts)[None, :]
-            self._chunk(channels, ns[a:b], data[a:b].tobytes(), offsets)
+            self._chunk(channels, ns[a:b], memoryview(data[a:b].reshape(-1)), offsets)
+        self.times, self.count = [], 0
         stats = self.state.statistics
         if stats.message_count == 0:
             stats.message_start_time = int(ns[0])
@@ -250,7 +264,7 @@ class BulkChunks:
         for ch in channels:
             stats.channel_message_counts[ch] += n
 
-    def _chunk(self, channels: Sequence[int], ns: np.ndarray, data: bytes, offsets: np.ndarray) -> None:
+    def _chunk(self, channels: Sequence[int], ns: np.ndarray, data: memoryview, offsets: np.ndarray) -> None:
         """One Chunk record of the messages ``data``, then its MessageIndex records, and its ChunkIndex."""
         s = self.state
         packed = self.compressor.compress(data) if s.zstd else data
