@@ -118,16 +118,18 @@ HYDRA_FLAGS: tuple[tuple[tuple[str, ...], dict[str, Any]], ...] = (
 def hydra_args(argv: list[str]) -> argparse.Namespace:
     """``argv`` parsed as ``hydra.main`` parses it (``overrides``, ``multirun``, ``config_dir``, ...); never exits.
 
-    Bad flags are left to Hydra, which reports them when the app starts.
+    Bad flags are left to Hydra, which reports them when the app starts: ``unknown`` holds what it would refuse.
     """
     parser = argparse.ArgumentParser(add_help=False, exit_on_error=False)
     parser.add_argument("overrides", nargs="*")
     for flags, options in HYDRA_FLAGS:
         parser.add_argument(*flags, **options)
     try:
-        return parser.parse_known_args(argv)[0]
+        args, unknown = parser.parse_known_args(argv)
     except argparse.ArgumentError:
-        return parser.parse_args([])
+        args, unknown = parser.parse_args([]), list(argv)
+    args.unknown = unknown
+    return args
 
 
 def swept_keys(multirun_yaml: Path) -> list[str]:
@@ -170,7 +172,7 @@ def cli() -> None:
     logging.raiseExceptions = False
     plain_when_redirected()
     runs = not (args.help or args.hydra_help or args.cfg or args.info or args.shell_completion)
-    if runs and not args.multirun and args.experimental_rerun is None and single_run(args):
+    if runs and not (args.multirun or args.unknown or args.experimental_rerun) and single_run(args):
         return
     if runs:
         path = args.config_path
