@@ -122,15 +122,17 @@ class RowLayout:
         """Bytes of one record's messages."""
         return len(self.template)
 
-    def fill(self, seq: np.ndarray, ns: np.ndarray, rows: np.ndarray, raw: np.ndarray | None = None) -> np.ndarray:
-        """``(n, width)`` bytes: the Message records of ``rows`` at times ``ns`` [ns] with sequence numbers ``seq``;
-        written into ``raw`` when given: contiguous rows that hold the template already (:meth:`rows`), of which
-        only the record's fields change."""
+    def fill(
+        self, seq: np.ndarray, ns: np.ndarray, columns: Sequence[np.ndarray], raw: np.ndarray | None = None
+    ) -> np.ndarray:
+        """``(n, width)`` bytes: the Message records at times ``ns`` [ns] with sequence numbers ``seq`` of the record
+        columns ``columns`` (blocks of them side by side: the rows, then /tf's); written into ``raw`` when given:
+        contiguous rows that hold the template already (:meth:`rows`), of which only the record's fields change."""
         n = len(ns)
         raw = self.rows(n) if raw is None else raw
         out = raw.reshape(-1).view(self.dtype)
         for name, first, count in self.floats:
-            out[name] = rows[:, first : first + count]
+            out[name] = _columns(columns, first, count)
         sec, nsec = np.divmod(ns, 1_000_000_000)
         for s, ns_name in self.stamps:
             out[s], out[ns_name] = sec, nsec
@@ -139,6 +141,19 @@ class RowLayout:
         for name in self.seqs:
             out[name] = seq
         return raw
+
+
+def _columns(blocks: Sequence[np.ndarray], first: int, count: int) -> np.ndarray:
+    """Record columns ``first`` .. ``first + count - 1`` of ``blocks`` side by side (all in one block: a run of
+    leaves is one channel's, and a channel's columns are in one block)."""
+    for block in blocks:
+        width = block.shape[1]
+        if first < width:
+            if first + count > width:
+                raise ValueError(f"record columns {first}..{first + count - 1} span two blocks")
+            return block[:, first : first + count]
+        first -= width
+    raise ValueError(f"record column {first} beyond the blocks")
 
 
 class _Fields:
@@ -227,9 +242,9 @@ class BulkChunks:
         self.times: list[np.ndarray] = []
         self.count = 0
 
-    def write(self, seq: np.ndarray, ns: np.ndarray, rows: np.ndarray) -> None:
-        """The messages of records ``rows`` at times ``ns`` [ns], sequence numbers ``seq``, on every channel;
-        written once a chunk's worth is pending (:meth:`flush` writes the rest)."""
+    def write(self, seq: np.ndarray, ns: np.ndarray, columns: Sequence[np.ndarray]) -> None:
+        """The messages of records at times ``ns`` [ns], sequence numbers ``seq``, on every channel, from their
+        ``columns`` (:meth:`RowLayout.fill`); written once a chunk's worth is pending (:meth:`flush`: the rest)."""
         n = len(ns)
         if n == 0:
             return
@@ -237,7 +252,7 @@ class BulkChunks:
             grown = self.layout.rows(max(2 * len(self.buffer), self.count + n))
             grown[: self.count] = self.buffer[: self.count]
             self.buffer = grown
-        self.layout.fill(seq, ns, rows, self.buffer[self.count : self.count + n])
+        self.layout.fill(seq, ns, columns, self.buffer[self.count : self.count + n])
         self.times.append(ns)
         self.count += n
         if self.count * self.layout.width >= BULK_CHUNK:

@@ -122,20 +122,26 @@ class McapLog:
         except OSError as exc:
             raise LogWriteError(f"cannot write {self.path.name} at step {k}: {exc}", k) from exc
 
-    def _ros2_rows(self, ks: np.ndarray, rows: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """The log times [ns] of records ``ks`` (as ``round(k * step * 1e9)``) and their rows with /tf's columns."""
+    def _ros2_columns(self, ks: np.ndarray, rows: np.ndarray) -> tuple[np.ndarray, tuple[np.ndarray, ...]]:
+        """The log times [ns] of records ``ks`` (as ``round(k * step * 1e9)``) and their columns: the rows, then
+        /tf's (as blocks side by side)."""
         ns = np.round(ks.astype(np.float64) * self.step * 1e9).astype(np.int64)
-        if self._lengths is not None:
-            rows = np.hstack([rows, ros2.tf_columns(rows[:, self._q], self._lengths)])
-        return ns, rows
+        if self._lengths is None:
+            return ns, (rows,)
+        return ns, (rows, ros2.tf_columns(rows[:, self._q], self._lengths))
+
+    def _ros2_rows(self, ks: np.ndarray, rows: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """The log times [ns] of records ``ks`` and their rows with /tf's columns."""
+        ns, blocks = self._ros2_columns(ks, rows)
+        return ns, np.hstack(blocks) if len(blocks) > 1 else rows
 
     def _log_block(self, ks: np.ndarray, rows: np.ndarray) -> None:
         """ROS 2 messages of a block of records: each channel's encoded at once, written as whole chunks in time
         order (vafts_cosim.log.bulk: the bytes of each message as ``Writer.add_message`` would write them)."""
         if self._bulk is None:
             return
-        ns, rows = self._ros2_rows(ks, rows)
-        self._bulk.write(ks.astype(np.int64), ns, rows)
+        ns, blocks = self._ros2_columns(ks, rows)
+        self._bulk.write(ks.astype(np.int64), ns, blocks)
         self.messages += len(self._ids) * len(ks)
 
     def ros2_channels(self) -> list[tuple[str, str, str]]:
