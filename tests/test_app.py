@@ -16,6 +16,7 @@ import numpy as np
 import pytest
 from fmpy.ssp.ssd import read_ssd
 from master_support import NATIVE, cli, run_outputs
+from omegaconf import OmegaConf
 
 from vafts_cosim.app import HYDRA_FLAGS, hydra_args
 from vafts_cosim.config.compose import load_config
@@ -246,3 +247,61 @@ def test_hydra_args_reads_the_overrides_as_hydra_does():
     assert args.multirun and args.config_dir == "mine" and args.info == "all"
     assert args.overrides == ["controller=aftsmc,smc", "sim.step=1e-5"]
     assert hydra_args(["--cfg", "nonsense", "a=1"]).overrides == []  # a bad flag is Hydra's to report
+
+
+@pytest.mark.parametrize(
+    "argv",
+    [
+        ["a=1", "b=2"],
+        ["-m", "a=1,2", "b=3"],
+        ["--config-dir", "mine", "a=1"],
+        ["--foo", "a=1"],
+        ["--cfg", "nonsense", "a=1"],
+        ["a=1", "--cfg", "job", "b=2"],
+        ["a=1", "-m", "b=1,2"],
+    ],
+)
+def test_hydra_args_leaves_to_hydra_what_its_parser_refuses(argv, capsys):
+    from hydra._internal.utils import get_args_parser
+
+    try:
+        get_args_parser().parse_args(argv)
+        refused = False
+    except SystemExit:
+        refused = True
+    capsys.readouterr()
+    assert bool(hydra_args(argv).unknown) == refused
+
+
+#: a vafts-sim whose Hydra counts its compositions of the config (printed last, on stderr)
+COUNTING = """
+import atexit, sys
+from hydra._internal.config_loader_impl import ConfigLoaderImpl
+real, calls = ConfigLoaderImpl.load_configuration, []
+def counted(self, *args, **kwargs):
+    calls.append(kwargs.get("run_mode"))
+    return real(self, *args, **kwargs)
+ConfigLoaderImpl.load_configuration = counted
+atexit.register(lambda: print(f"compositions: {len(calls)}", file=sys.stderr))
+from vafts_cosim.app import cli
+sys.argv = ["vafts-sim", *sys.argv[1:]]
+cli()
+"""
+
+
+@pytest.mark.slow
+def test_a_single_run_composes_its_config_once_as_hydra_would(tmp_path):
+    """The pre-check, Hydra's run mode and the run share one composition (issue 26: start-up); Hydra's record of
+    the run is as its own ``--run`` writes it (the mode and the override it adds), the job named ``app``."""
+    out = tmp_path / "run"
+    args = ["engine=master", "sim.duration=0.002", f"hydra.run.dir={out}"]
+    proc = subprocess.run([sys.executable, "-c", COUNTING, *args], cwd=tmp_path, capture_output=True, text=True)
+    assert proc.returncode == 0, proc.stderr
+    assert proc.stderr.strip().splitlines()[-1] == "compositions: 1"
+    assert run_outputs(out)[0]["status"] == "ok"
+    hydra_cfg = OmegaConf.load(out / ".hydra" / "hydra.yaml").hydra
+    assert hydra_cfg.mode == "RUN" and list(hydra_cfg.overrides.hydra) == [f"hydra.run.dir={out}", "hydra.mode=RUN"]
+    assert hydra_cfg.job.name == "app" and (out / "app.log").is_file()
+    bad = subprocess.run([sys.executable, "-c", COUNTING, "sim.stepp=1"], cwd=tmp_path, capture_output=True, text=True)
+    assert bad.returncode == 1 and bad.stderr.splitlines()[0].startswith("vafts-sim: unknown key sim.stepp")
+    assert bad.stderr.strip().splitlines()[-1] == "compositions: 1" and not (tmp_path / "outputs").exists()

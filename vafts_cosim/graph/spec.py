@@ -12,6 +12,7 @@ Names are ``block.variable``; a vector base name (``plant.q``) stands for its el
 
 from __future__ import annotations
 
+import functools
 import re
 from collections.abc import Mapping
 from dataclasses import dataclass, field, replace
@@ -156,10 +157,19 @@ def fmu_description(path: Path, name: str) -> ModelDescription:
     return read_fmu(path, name) if ours is None else planned_description(*ours)
 
 
+@functools.lru_cache(maxsize=64)
+def _parsed(path: str, mtime_ns: int, size: int) -> ModelDescription:
+    """fmpy's parse of an FMU's modelDescription, once per process for a file unchanged since (its time and size)."""
+    return read_model_description(path)
+
+
 def read_fmu(path: Path, name: str) -> ModelDescription:
-    """The modelDescription of an FMI 2.0 or 3.0 co-simulation FMU; anything else is a ConfigError naming the file."""
+    """The modelDescription of an FMI 2.0 or 3.0 co-simulation FMU; anything else is a ConfigError naming the file.
+
+    A run reads each FMU's once: its pre-check, its graph and its components share the parse."""
     try:
-        md = read_model_description(str(path))
+        st = path.stat()
+        md = _parsed(str(path), st.st_mtime_ns, st.st_size)
     except Exception as exc:  # fmpy raises zip, XML and schema errors of every kind here
         raise ConfigError(f"{name}: {path} is not a readable FMU ({type(exc).__name__}: {exc})") from exc
     if md.fmiVersion[:1] not in REAL_TYPE or md.coSimulation is None:
