@@ -14,7 +14,8 @@ graph=paper_native for the native blocks) at the same step; its wiring comes fro
 * the full ``vafts-sim`` run of 10 s (500,000 steps, MCAP log and metrics) with engine=master and
   engine=native, as a user starts it (a subprocess of the console script);
 * a whole 4 s ``vafts-sim engine=master`` run (log at 1 kHz) beside a whole FMPy run of the container FMU
-  (``fmpy.simulate_fmu``, outputs recorded at 1 kHz), each a fresh process: start-up included.
+  (``fmpy.simulate_fmu`` in a fresh ``python -c`` process, outputs recorded at 1 kHz), both timed alike (CPU
+  time of the child process, start to exit), and both again over 2 ms: their start-up and exit alone.
 
 Lines are the best of three timed runs, set-up left out (an executor is timed between its first and
 last progress report; the container as the difference between a long and a short run). Times are CPU
@@ -67,8 +68,10 @@ TARGETS = {
     "full run master / native": 2.0,
     "whole 4 s run: vafts-sim master / FMPy container": 1.2,
 }
-#: simulated seconds of the whole-run comparison with FMPy's container (issue 26)
+#: simulated seconds of the whole-run comparison with FMPy's container (issue 26), and of the run that times the
+#: start-up and exit of both alone
 WHOLE_RUN = 4.0
+START_UP = 0.002
 
 
 class NullSink:
@@ -233,6 +236,7 @@ def main() -> None:
     us = {k: v * 1e6 for k, v in us.items()}
     full = {e: full_run(e, args.full_duration) for e in ("master", "native")}
     whole = {"vafts-sim engine=master": full_run("master", WHOLE_RUN), "FMPy container": fmpy_container_run(WHOLE_RUN)}
+    fixed = {"vafts-sim engine=master": full_run("master", START_UP), "FMPy container": fmpy_container_run(START_UP)}
     native = us["native (fused)"]
     print(f"communication step {STEP:g} s, paper_q055, AFTSMC; best of 3 timed runs per line, CPU time")
     print(f"{'executor':<40} {'us/step':>9} {'steps/s':>12} {'x native':>9}")
@@ -245,6 +249,10 @@ def main() -> None:
     print(
         f"whole run, {WHOLE_RUN:g} s simulated, recording at 1 kHz, CPU time of the process: "
         + ", ".join(f"{k} {t:.2f} s" for k, t in whole.items())
+    )
+    print(
+        f"of which start-up and exit (the same, {START_UP:g} s simulated): "
+        + ", ".join(f"{k} {t:.2f} s" for k, t in fixed.items())
     )
     ratios = {
         "compiled master / container": us["master, compiled core, 3 FMUs"] / us["FMPy container FMU, 3 FMUs"],
@@ -267,6 +275,7 @@ def main() -> None:
     print("core over native blocks, per step: " + ", ".join(f"{k} {v} operations" for k, v in blocks.items()))
     if args.json is not None:
         report = {"step": STEP, "us_per_step": us, "full_run_s": full, "whole_run_s": whole, "ratios": ratios}
+        report["start_up_s"] = fixed
         report["targets"] = TARGETS
         args.json.write_text(json.dumps(report, indent=2) + "\n")
 
