@@ -199,11 +199,14 @@ def cli() -> None:
 class ComposedOnce(Hydra):
     """Hydra's app whose run takes the config composed (and checked) before it, instead of composing it again."""
 
-    composed: DictConfig | None = None
+    #: (config name, overrides) and the config composed of them, for the next composition of the same in run mode
+    composed: tuple[tuple[str, list[str]], DictConfig] | None = None
 
     def compose_config(self, config_name: str | None, overrides: list[str], run_mode: RunMode, **kwargs: Any) -> Any:
-        if self.composed is not None and run_mode == RunMode.RUN:
-            return self.composed
+        """The config composed before, once, for the same name and overrides in run mode; else Hydra's composition."""
+        composed, self.composed = self.composed, None
+        if composed is not None and run_mode == RunMode.RUN and composed[0] == (config_name, list(overrides)):
+            return composed[1]
         return super().compose_config(config_name, overrides, run_mode, **kwargs)
 
 
@@ -243,7 +246,7 @@ def single_run(args: argparse.Namespace) -> bool:
     if cfg.hydra.mode is None:  # as Hydra's ``--run`` does, by the override it adds
         cfg.hydra.mode = RunMode.RUN
         cfg.hydra.overrides.hydra.append("hydra.mode=RUN")
-    app.composed = cfg
+    app.composed = ((name, list(args.overrides)), cfg)
     try:
         run_and_report(lambda: app.run(config_name=name, task_function=main, overrides=args.overrides))
     except KeyboardInterrupt:

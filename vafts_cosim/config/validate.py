@@ -101,8 +101,8 @@ def _walk(node: DictConfig, schema: type, prefix: str, out: list[str]) -> None:
     """Append the problems of ``node`` (a config of dataclass ``schema`` at ``prefix``) to ``out``."""
     fields = list(_fields(schema))
     valid = sorted(f.name for f, _, _ in fields)
-    own = {HYDRA_NODE} if not prefix else set()  # Hydra's node of a config composed for a run: Hydra checks it
-    out.extend(unknown_key(f"{prefix}{k}", prefix, valid, "no code reads it") for k in node if k not in {*valid, *own})
+    known = {*valid, *(() if prefix else (HYDRA_NODE,))}  # Hydra's node of a config composed for a run: Hydra's
+    out.extend(unknown_key(f"{prefix}{k}", prefix, valid, "no code reads it") for k in node if k not in known)
     for f, tp, _ in fields:
         key = f"{prefix}{f.name}"
         value = node.get(f.name)
