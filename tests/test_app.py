@@ -305,3 +305,10 @@ def test_a_single_run_composes_its_config_once_as_hydra_would(tmp_path):
     bad = subprocess.run([sys.executable, "-c", COUNTING, "sim.stepp=1"], cwd=tmp_path, capture_output=True, text=True)
     assert bad.returncode == 1 and bad.stderr.splitlines()[0].startswith("vafts-sim: unknown key sim.stepp")
     assert bad.stderr.strip().splitlines()[-1] == "compositions: 1" and not (tmp_path / "outputs").exists()
+
+
+@pytest.mark.slow
+def test_hydras_own_flags_stay_hydras(tmp_path):
+    """``--version`` prints Hydra's version and runs nothing, as Hydra's command line does."""
+    proc = cli("--version", "sim.duration=0.002", cwd=tmp_path)
+    assert proc.returncode == 0 and proc.stdout.startswith("Hydra ") and not any(tmp_path.iterdir())

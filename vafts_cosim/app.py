@@ -172,7 +172,7 @@ def cli() -> None:
     logging.raiseExceptions = False
     plain_when_redirected()
     runs = not (args.help or args.hydra_help or args.cfg or args.info or args.shell_completion)
-    if runs and not (args.multirun or args.unknown or args.experimental_rerun) and single_run(args):
+    if runs and not (hydras_own(args) or args.multirun) and single_run(args):
         return
     if runs:
         path = args.config_path
@@ -208,6 +208,12 @@ class ComposedOnce(Hydra):
         if composed is not None and run_mode == RunMode.RUN and composed[0] == (config_name, list(overrides)):
             return composed[1]
         return super().compose_config(config_name, overrides, run_mode, **kwargs)
+
+
+def hydras_own(args: argparse.Namespace) -> bool:
+    """Whether Hydra's own command line handles ``args`` beyond a run: ``--version``, ``--resolve`` (an error
+    without ``--cfg``), ``--experimental-rerun``, or what its parser refuses."""
+    return bool(args.version or args.resolve or args.experimental_rerun or args.unknown)
 
 
 def search_path(args: argparse.Namespace) -> ConfigSearchPath:
