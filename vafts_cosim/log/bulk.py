@@ -122,14 +122,10 @@ class RowLayout:
         """Bytes of one record's messages."""
         return len(self.template)
 
-    def fill(
-        self, seq: np.ndarray, ns: np.ndarray, columns: Sequence[np.ndarray], raw: np.ndarray | None = None
-    ) -> np.ndarray:
-        """``(n, width)`` bytes: the Message records at times ``ns`` [ns] with sequence numbers ``seq`` of the record
-        columns ``columns`` (blocks of them side by side: the rows, then /tf's); written into ``raw`` when given:
-        contiguous rows that hold the template already (:meth:`rows`), of which only the record's fields change."""
-        n = len(ns)
-        raw = self.rows(n) if raw is None else raw
+    def fill(self, seq: np.ndarray, ns: np.ndarray, columns: Sequence[np.ndarray], raw: np.ndarray) -> None:
+        """The Message records at times ``ns`` [ns] with sequence numbers ``seq`` of the record columns ``columns``
+        (blocks of them side by side: the rows, then /tf's) into ``raw``: contiguous ``(n, width)`` bytes that hold
+        the template already (:meth:`rows`), of which only the record's fields change."""
         out = raw.reshape(-1).view(self.dtype)
         for name, first, count in self.floats:
             out[name] = _columns(columns, first, count)
@@ -140,7 +136,6 @@ class RowLayout:
             out[name] = ns
         for name in self.seqs:
             out[name] = seq
-        return raw
 
 
 def _columns(blocks: Sequence[np.ndarray], first: int, count: int) -> np.ndarray:
