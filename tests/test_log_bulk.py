@@ -118,3 +118,15 @@ def test_a_log_cut_short_reads_from_its_first_chunk_without_a_urdf(tmp_path):
     with pytest.warns(TruncatedLogWarning):
         frames = read_log(tmp_path / "cut.mcap")
     assert 0 < len(frames["/joint_states"]) < 4000
+
+
+def test_a_run_of_record_columns_is_read_from_its_block_and_never_across_two():
+    from vafts_cosim.log.bulk import _columns
+
+    rows, tf = np.arange(6.0).reshape(2, 3), np.arange(10.0, 14.0).reshape(2, 2)
+    assert np.array_equal(_columns((rows, tf), 1, 2), rows[:, 1:3])
+    assert np.array_equal(_columns((rows, tf), 3, 2), tf)
+    with pytest.raises(ValueError, match="span two blocks"):
+        _columns((rows, tf), 2, 2)
+    with pytest.raises(ValueError, match="beyond"):
+        _columns((rows, tf), 5, 1)
