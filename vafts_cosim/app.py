@@ -9,6 +9,7 @@ run exits with its status's code (:data:`EXIT_CODES`).
 from __future__ import annotations
 
 import argparse
+import gc
 import logging
 import os
 import signal
@@ -164,6 +165,9 @@ def wiring(cfg: DictConfig) -> None:
 
 def cli() -> None:
     """Console entry point: check the overrides (errors name the valid options), then run the Hydra app."""
+    # the imports' objects live as long as the process: the collector's full passes during start-up, and the one at
+    # exit, need not walk them again (about 0.07 s of CPU of a run's start-up, docs/performance.md)
+    gc.freeze()
     args = hydra_args(sys.argv[1:])
     # a write beyond a file-size limit then fails with EFBIG (an error of the run) instead of killing it
     signal.signal(signal.SIGXFSZ, signal.SIG_IGN)
