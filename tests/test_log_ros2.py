@@ -207,3 +207,43 @@ def test_run_directory_is_a_rosbag2_bag(logs):
     np.testing.assert_array_equal(
         np.array([m.position for m in got]), ours["/joint_states"][[f"position[{i}]" for i in (1, 2, 3)]]
     )
+
+
+def _message(store, typename: str, leaves) -> object:
+    """A message of ``typename`` with every string leaf of ``leaves``, distinct floats and a non-zero stamp."""
+    from vafts_cosim.log import ros2
+
+    floats = itertools.count(1)
+
+    def value(path: str, kind: str) -> object:
+        if kind == ros2.TIME:
+            return store.types[ros2.TIME](sec=7, nanosec=9)
+        if kind in ("string", "string[]"):
+            return leaves.get(path, [] if kind == "string[]" else "")
+        return next(floats) / 8
+
+    return ros2.build(store, typename, value, lambda path: ros2._count(leaves, path))
+
+
+@pytest.mark.parametrize(
+    "signals",
+    [
+        None,  # the collision run's own channels (below)
+        ("a.y[1]", "a.y[2]", "a.flag", "b.y"),  # a foreign graph's /signals/<component> channels
+    ],
+    ids=["paper", "foreign"],
+)
+def test_the_templates_cdr_is_rosbags_own(signals):
+    """vafts_cosim.log.ros2.cdr (the message templates' serializer) writes the bytes of rosbags' serialize_cdr, for
+    every channel a log has: the standard types, our generated ones, /tf."""
+    from vafts_cosim.engines.select import make_engine
+    from vafts_cosim.log import ros2
+    from vafts_cosim.log.channels import bind_channels
+
+    if signals is None:
+        signals = make_engine(load_config(["scenario=collision", "outer_loop=vac"])).signals
+    kinds = [ros2.standard_type(ch) or ros2.custom_type(ch) for ch in bind_channels(signals)]
+    kinds.append(("tf2_msgs/msg/TFMessage", ros2.tf_leaves(len(signals)), ros2.typestore()))
+    for typename, leaves, store in kinds:
+        msg = _message(store, typename, leaves)
+        assert ros2.cdr(store, typename, msg) == bytes(store.serialize_cdr(msg, typename)), typename

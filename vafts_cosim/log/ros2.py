@@ -163,6 +163,55 @@ def build(
     return store.types[typename](**fields)
 
 
+#: the struct codes of the primitive types of a template, in CDR each aligned to its size
+CDR_PRIMITIVES = {
+    "bool": "?",
+    "byte": "B",
+    "char": "B",
+    "int8": "b",
+    "uint8": "B",
+    "int16": "h",
+    "uint16": "H",
+    "int32": "i",
+    "uint32": "I",
+    "int64": "q",
+    "uint64": "Q",
+    "float32": "f",
+    "float64": "d",
+}
+
+
+def cdr(store: Typestore, typename: str, msg: Any) -> bytes:
+    """``msg`` in little-endian CDR, the bytes of rosbags' ``serialize_cdr`` (tests/test_log_ros2.py checks them)
+    without the serializer that rosbags generates and compiles per type and store on first use."""
+    out = bytearray(b"\x00\x01\x00\x00")  # the encapsulation header: CDR, little endian
+    _cdr_fields(store, typename, msg, out)
+    return bytes(out)
+
+
+def _cdr_fields(store: Typestore, typename: str, msg: Any, out: bytearray) -> None:
+    for name, (node, detail) in store.fielddefs[typename][1]:
+        _cdr_value(store, node, detail, getattr(msg, name), out)
+
+
+def _cdr_value(store: Typestore, node: int, detail: Any, value: Any, out: bytearray) -> None:
+    """One field: a nested message (2), a primitive or string (1), a fixed array (3) or a sequence (4)."""
+    if node == 2:
+        _cdr_fields(store, detail, value, out)
+    elif node == 1 and detail[0] == "string":
+        data = value.encode()
+        out += bytes(-(len(out) - 4) % 4) + struct.pack("<I", len(data) + 1) + data + b"\x00"
+    elif node == 1:
+        code = CDR_PRIMITIVES[detail[0]]
+        out += bytes(-(len(out) - 4) % struct.calcsize(code)) + struct.pack("<" + code, value)
+    else:
+        (sub, sub_detail), _ = detail
+        if node == 4:
+            out += bytes(-(len(out) - 4) % 4) + struct.pack("<I", len(value))
+        for item in value:
+            _cdr_value(store, sub, sub_detail, item, out)
+
+
 def _sentinel(j: int) -> float:
     """A float64 whose 8 bytes are unlikely anywhere else in a message (distinct for each j)."""
     return struct.unpack("<d", struct.pack("<HHI", 0x5A5A, j, 0x7E3A_C4B1))[0]
@@ -195,7 +244,7 @@ def template(
         floats[path] = _sentinel(len(floats))
         return floats[path]
 
-    data = bytes(store.serialize_cdr(build(store, typename, value, count), typename))
+    data = cdr(store, typename, build(store, typename, value, count))
 
     def where(pattern: bytes, what: str) -> int:
         at = data.find(pattern)
