@@ -235,7 +235,7 @@ def _message(store, typename: str, leaves) -> object:
 )
 def test_the_templates_cdr_is_rosbags_own(signals):
     """vafts_cosim.log.ros2.cdr (the message templates' serializer) writes the bytes of rosbags' serialize_cdr, for
-    every channel a log has: the standard types, our generated ones, /tf."""
+    every channel a log has: the standard types, our generated ones, /tf, /robot_description."""
     from vafts_cosim.engines.select import make_engine
     from vafts_cosim.log import ros2
     from vafts_cosim.log.channels import bind_channels
@@ -244,6 +244,7 @@ def test_the_templates_cdr_is_rosbags_own(signals):
         signals = make_engine(load_config(["scenario=collision", "outer_loop=vac"])).signals
     kinds = [ros2.standard_type(ch) or ros2.custom_type(ch) for ch in bind_channels(signals)]
     kinds.append(("tf2_msgs/msg/TFMessage", ros2.tf_leaves(len(signals)), ros2.typestore()))
+    kinds.append(("std_msgs/msg/String", {"data": urdf(Robot.of(load_config([])))}, ros2.typestore()))  # the URDF
     for typename, leaves, store in kinds:
         msg = _message(store, typename, leaves)
         assert ros2.cdr(store, typename, msg) == bytes(store.serialize_cdr(msg, typename)), typename

@@ -88,7 +88,7 @@ class McapLog:
         schema = self._writer.register_schema(typename, "ros2msg", ros2.msgdef(typename).encode())
         channel = self._writer.register_channel("/robot_description", "cdr", schema)
         store = ros2.typestore()
-        data = bytes(store.serialize_cdr(store.types[typename](data=text), typename))
+        data = ros2.cdr(store, typename, store.types[typename](data=text))
         self._writer.add_message(channel, log_time=0, data=data, publish_time=0, sequence=0)
         self.messages += 1
 
