@@ -248,3 +248,15 @@ def test_the_templates_cdr_is_rosbags_own(signals):
     for typename, leaves, store in kinds:
         msg = _message(store, typename, leaves)
         assert ros2.cdr(store, typename, msg) == bytes(store.serialize_cdr(msg, typename)), typename
+
+
+def test_the_standard_types_are_those_of_rosbags_humble_store():
+    """The log's own store of the standard types (vafts_cosim.log.ros2.STANDARD_DEFINITIONS) defines each as rosbags'
+    ROS 2 Humble store does, and writes the same schema texts into the MCAP."""
+    from vafts_cosim.log import ros2
+
+    humble, ours = get_typestore(ros2.STORE), ros2.typestore()
+    for name in ros2.STANDARD_DEFINITIONS:
+        assert ours.fielddefs[name] == humble.fielddefs[name], name
+        assert ros2.msgdef(name, ours) == ros2.msgdef(name, humble), name
+    assert set(STANDARD.values()) <= set(ros2.STANDARD_DEFINITIONS)

@@ -36,7 +36,27 @@ from rosbags.typesys.store import Typestore
 
 from vafts_cosim.log.channels import JOINT_NAMES, BoundChannel
 
+#: the ROS 2 distribution whose standard types a log writes (rosbags' store of it: tests/test_log_ros2.py)
 STORE = Stores.ROS2_HUMBLE
+#: the standard types a log writes and their dependencies, each as ROS 2 Humble defines it (its ``ros2msg`` text as
+#: rosbags' :data:`STORE` generates it; tests/test_log_ros2.py checks them against that store): a store of these
+#: alone is built in a few ms, where rosbags' whole Humble store takes ~0.035 s of a run's start-up
+STANDARD_DEFINITIONS = {
+    "std_msgs/msg/Header": "builtin_interfaces/Time stamp\nstring frame_id\n",
+    "std_msgs/msg/String": "string data\n",
+    "sensor_msgs/msg/JointState": (
+        "std_msgs/Header header\nstring[] name\nfloat64[] position\nfloat64[] velocity\nfloat64[] effort\n"
+    ),
+    "geometry_msgs/msg/Vector3": "float64 x\nfloat64 y\nfloat64 z\n",
+    "geometry_msgs/msg/Wrench": "geometry_msgs/Vector3 force\ngeometry_msgs/Vector3 torque\n",
+    "geometry_msgs/msg/WrenchStamped": "std_msgs/Header header\ngeometry_msgs/Wrench wrench\n",
+    "geometry_msgs/msg/Quaternion": "float64 x\nfloat64 y\nfloat64 z\nfloat64 w\n",
+    "geometry_msgs/msg/Transform": "geometry_msgs/Vector3 translation\ngeometry_msgs/Quaternion rotation\n",
+    "geometry_msgs/msg/TransformStamped": (
+        "std_msgs/Header header\nstring child_frame_id\ngeometry_msgs/Transform transform\n"
+    ),
+    "tf2_msgs/msg/TFMessage": "geometry_msgs/TransformStamped[] transforms\n",
+}
 TIME = "builtin_interfaces/msg/Time"
 #: frames of /tf and the URDF: base (joint-1 axis) -> link1 (turret) -> link2 (upper arm) -> link3 (forearm) -> ee
 FRAMES = ("base", "link1", "link2", "link3", "ee")
@@ -47,10 +67,21 @@ CUSTOM = "vafts_msgs/msg/"
 Leaf = int | float | str | list[str]
 
 
+def standard_store() -> Typestore:
+    """A new store of the standard types of :data:`STANDARD_DEFINITIONS` (and builtin_interfaces' own)."""
+    store = get_typestore(Stores.EMPTY)
+    types: dict[str, Any] = {}
+    for name, text in STANDARD_DEFINITIONS.items():
+        types |= get_types_from_msg(text, name)
+    store.register(types)
+    return store
+
+
 @cache
 def typestore() -> Typestore:
-    """The standard ROS 2 (Humble) types of rosbags; custom types live in stores of their own (:func:`store_with`)."""
-    return get_typestore(STORE)
+    """The standard ROS 2 (Humble) types a log writes; custom types live in stores of their own
+    (:func:`store_with`), any other type a log holds is read from its own definition in the file."""
+    return standard_store()
 
 
 @cache
@@ -59,7 +90,7 @@ def store_with(typename: str, text: str) -> Typestore:
 
     One store per definition: two graphs' /signals channels may define one type name differently.
     """
-    store = get_typestore(STORE)
+    store = standard_store()
     parts = text.split(SEPARATOR)
     types = get_types_from_msg(parts[0], typename)
     for part in parts[1:]:
