@@ -10,8 +10,9 @@ Foxglove, rosbags or ``ros2 bag`` decode them with no package installed. Field n
 /signals/<component> channels are lower-cased, other characters than ``[a-z0-9_]`` become ``_``.
 
 The messages of one channel all have the same size (fixed strings and array lengths), so their
-bytes are a template that the library serializes once (rosbags' CDR serializer, with sentinel
-values), in which a block of records is written at the float64 and time offsets by numpy.
+bytes are a template serialized once (by :func:`cdr`, which writes rosbags' CDR bytes, with sentinel
+values), in which a block of records is written at the float64 and time offsets by numpy. The
+standard types are those of :data:`STANDARD_DEFINITIONS` (ROS 2 Humble's, as rosbags has them).
 Reading inverts it: the first message is decoded by rosbags and re-serialized with sentinels to
 find the offsets; a channel whose messages differ in size is decoded message by message.
 """
