@@ -158,3 +158,79 @@ def test_a_hil_run_with_the_view_on_is_paced_by_its_device_and_loses_no_record(t
     assert summary["wall_time_s"] < 6.0
     joint = next(c for c, ch in channels.items() if ch["topic"] == "/joint_states")
     assert len(got[joint]) == summary["steps"] + 1  # every record, t = 0 .. 2 s
+    records = sum(len(v) for c, v in got.items() if channels[c]["topic"] != "/robot_description")
+    assert summary["live"] == {"messages": records, "records_dropped": 0}  # what the view says it sent, and no drop
+
+
+def test_a_hil_runs_view_queues_and_drops_and_never_waits_on_a_stalled_sender(tmp_path):
+    """paced_elsewhere (a run through a hardware link): write() only queues; a stalled sender costs the loop
+    nothing, the oldest blocks are dropped beyond the queue, and the newest are sent in order once it resumes."""
+    import threading
+
+    import numpy as np
+
+    from vafts_cosim.config.compose import load_config
+    from vafts_cosim.engines.select import make_engine
+    from vafts_cosim.log import McapLog
+    from vafts_cosim.log import live as live_mod
+
+    signals = make_engine(load_config([])).signals
+    log = McapLog(tmp_path / "x.mcap", signals, 1e-3, "ros2", None)
+    view = live_mod.LiveView(log, host="127.0.0.1", port=0, rate=1.0, paced_elsewhere=True)
+    entered, resume, sent = threading.Event(), threading.Event(), []
+
+    def stalled(ks: np.ndarray, rows: np.ndarray) -> None:  # the view's thread, held until the loop is done
+        entered.set()
+        assert resume.wait(30), "never resumed"
+        sent.extend(ks.tolist())
+
+    view.sender.send = stalled
+    extra = 10
+    rows = np.zeros((1, len(signals)))
+    with view:
+        view.write(np.array([0]), rows)
+        assert entered.wait(30)  # the view's thread holds record 0
+        for k in range(1, live_mod.QUEUE + extra + 1):
+            view.write(np.array([k]), rows)
+        resume.set()  # reached only because every write returned while the sender was stalled
+    log.close()
+    assert view.counts()["records_dropped"] == extra
+    assert sent == [0, *range(extra + 1, live_mod.QUEUE + extra + 1)]  # the oldest queued were dropped, in order
+
+
+@pytest.mark.slow
+def test_log_live_wait_takes_an_app_that_subscribes_to_some_channels_only(tmp_path):
+    """An app subscribes to its panels' topics, not to every channel: the wait ends SETTLE s after its last
+    subscription, not at log.live_wait; without any client it ends at log.live_wait, saying so."""
+    import threading
+
+    from vafts_cosim.config.compose import load_config
+    from vafts_cosim.engines.select import make_engine
+    from vafts_cosim.log import McapLog
+    from vafts_cosim.log import live as live_mod
+
+    log = McapLog(tmp_path / "x.mcap", make_engine(load_config([])).signals, 1e-3, "ros2", None)
+    with live_mod.LiveView(log, host="127.0.0.1", port=0, rate=1.0) as view:
+        assert not view.wait_for_client(0.2)  # nobody there
+        done = threading.Event()
+
+        def app() -> None:  # subscribes to /joint_states only, then stays connected until the wait has ended
+            with connect(f"ws://127.0.0.1:{view.port}", subprotocols=[SUBPROTOCOL], open_timeout=30) as ws:
+                channels: list[dict] = []
+                while not channels:
+                    msg = json.loads(ws.recv(timeout=30))
+                    channels = msg.get("channels", []) if msg["op"] == "advertise" else []
+                joint = next(c["id"] for c in channels if c["topic"] == "/joint_states")
+                ws.send(json.dumps({"op": "subscribe", "subscriptions": [{"id": 0, "channelId": joint}]}))
+                done.wait(60)
+
+        client = threading.Thread(target=app)
+        client.start()
+        try:
+            ready = view.wait_for_client(60)
+            assert ready and view.subscriptions.first.is_set() and not view.subscriptions.complete.is_set()
+            assert live_mod.time.monotonic() - view.subscriptions.last >= live_mod.SETTLE
+        finally:
+            done.set()
+            client.join()
+    log.close()

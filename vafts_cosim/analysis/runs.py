@@ -1,8 +1,9 @@
 """Find run directories, load their ``run.mcap`` logs, and say why a file cannot be used.
 
 A run directory is what ``vafts-sim`` writes (``run.mcap``, ``summary.json``, ``.hydra/``); a multirun
-directory holds one per job. Everything the analysis needs comes from the log: the channels, the
-resolved config of the ``run`` metadata record and the status of the ``summary`` record (of
+directory holds one per job, an ``experiment=sweep`` directory one per recorded lane (``lanes/<i>/``, beside
+``sweep.csv``, whose other lanes are listed as skipped). Everything the analysis needs comes from the log: the
+channels, the resolved config of the ``run`` metadata record and the status of the ``summary`` record (of
 ``summary.json`` where the log was never finished). A log that was never finished and has no
 ``summary.json`` is of a run that was killed (or is still running); ``salvage`` analyses the complete
 records of such logs and of interrupted runs. Copies of one run (the same config hash) count once.
@@ -24,6 +25,7 @@ import yaml
 from omegaconf import DictConfig, OmegaConf
 
 from vafts_cosim.log import LogContents, Truncation, load_log
+from vafts_cosim.results import LANES_DIR, SWEEP_TABLE, is_lane
 from vafts_cosim.results import TABLE as EXPERIMENT_TABLE
 from vafts_cosim.rundir import holder
 
@@ -42,8 +44,9 @@ IGNORED_BY_LAW = {"aftsmc": ("controller.smc",)}
 #: subtrees an engine never reads: the native engine runs cfg.graph (native blocks, no file paths) but no
 #: hardware link or device (whose FMU path would also tie the hash to the checkout's location)
 IGNORED_BY_ENGINE = {"native": ("link", "device")}
-#: keys of how a run is carried out, not of what it computes (the same records either way)
-IGNORED_ALWAYS = ("sim.isolate", "log.check_space")
+#: keys of how a run is carried out, not of what it computes (the same records either way; which lanes of an
+#: ensemble sweep are logged changes no lane)
+IGNORED_ALWAYS = ("sim.isolate", "log.check_space", "experiment.record")
 #: channels and vector fields every run must log (one element per joint)
 TRACKING_FIELDS = {
     "/joint_states": ("position", "effort"),
@@ -98,7 +101,7 @@ def effective_config(resolved: dict[str, Any]) -> tuple[dict[str, Any], tuple[st
         *parents, leaf = key.split(".")
         node = out
         for p in parents:
-            node = node.get(p, {})
+            node = node.get(p) or {}  # a parent may be null (a run without an experiment)
         node.pop(leaf, None)
     return out, ignored
 
@@ -208,8 +211,9 @@ class Run:
 
     @property
     def sweep_member(self) -> bool:
-        """True for a job of a Hydra multirun (its directory's parent holds multirun.yaml)."""
-        return (self.directory.parent / SWEEP_MARKER).is_file()
+        """True for a job of a Hydra multirun (its directory's parent holds multirun.yaml) and for a recorded lane
+        of an ``experiment=sweep`` (``<sweep>/lanes/<i>``)."""
+        return (self.directory.parent / SWEEP_MARKER).is_file() or is_lane(self.directory)
 
     @property
     def own_figures(self) -> bool:
@@ -311,6 +315,8 @@ def _ended(path: Path, directory: Path, log: LogContents, salvage: bool) -> dict
     if log.truncation is None:
         return Skipped(path, "wrong schema", "no 'summary' metadata record")
     running = holder(directory)
+    if running is None and directory.parent.name == LANES_DIR:  # a recorded lane: its sweep holds the directory
+        running = holder(directory.parent.parent)
     if running is not None:
         return Skipped(path, "running", f"{running} is writing it")
     if not salvage:
@@ -437,6 +443,35 @@ def find_run_dirs(root: Path) -> Iterator[Path]:
                 yield Path(here)
 
 
+def recorded_lanes(sweep: Path) -> list[Path]:
+    """The run directories of a sweep's recorded lanes, by lane position."""
+    lanes = sweep / LANES_DIR
+    found = [d for d in lanes.iterdir() if d.is_dir() and d.name.isdigit()] if lanes.is_dir() else []
+    return sorted(found, key=lambda d: int(d.name))
+
+
+def lane_table(sweep: Path) -> tuple[list[Path], list[Skipped]]:
+    """A sweep's recorded lanes (each read as a run), and its lanes the table alone has: each lane that did not
+    end ``ok`` as the skipped run it is, the others that were not recorded in one line."""
+    path = sweep / SWEEP_TABLE
+    try:
+        table = pd.read_csv(path, usecols=["status", "message"], keep_default_na=False)
+    except (OSError, ValueError, pd.errors.ParserError) as exc:
+        return [], [Skipped(path, "unreadable", f"{type(exc).__name__}: {exc}")]
+    lanes = recorded_lanes(sweep)
+    recorded = {int(d.name) for d in lanes}
+    failed = [
+        Skipped(path, f"run {row.status}", f"lane {i}: {row.message}")
+        for i, row in enumerate(table.itertuples())
+        if row.status not in USABLE_STATUSES and i not in recorded
+    ]
+    rest = sum(1 for i, s in enumerate(table["status"]) if s in USABLE_STATUSES and i not in recorded)
+    if rest:
+        detail = f"{rest} of {len(table)} lanes ended ok without a log (experiment.record): metrics in the table only"
+        failed.append(Skipped(path, "not recorded", detail))
+    return lanes, failed
+
+
 def _base_name(run: Run) -> str:
     """``scenario_law[_outerloop]``: the run's name before it is made unique."""
     return "_".join([run.scenario, run.law] + ([run.outer_loop] if run.outer_loop != "none" else []))
@@ -474,8 +509,13 @@ def load_runs(root: Path, salvage: bool = False) -> tuple[list[Run], list[Skippe
     for directory in find_run_dirs(root):
         if (directory / EXPERIMENT_TABLE).is_file():
             continue  # an experiment=fixed_time directory (vafts_cosim.analysis.fixed_time reads it)
-        loaded = load_run(directory, salvage)
-        (runs if isinstance(loaded, Run) else skipped).append(loaded)
+        lanes = [directory]
+        if (directory / SWEEP_TABLE).is_file():  # an experiment=sweep directory: its recorded lanes are its runs
+            lanes, table_only = lane_table(directory)
+            skipped += table_only
+        for lane in lanes:
+            loaded = load_run(lane, salvage)
+            (runs if isinstance(loaded, Run) else skipped).append(loaded)
     runs, copies = _copies(runs)
     skipped += copies
     swept = swept_keys(runs)
