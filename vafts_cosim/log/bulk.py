@@ -113,19 +113,22 @@ class RowLayout:
             at += MESSAGE_HEAD.itemsize + len(data)
         return cls(tuple(channels), np.concatenate(parts), tuple(starts), fields.dtype(at), *fields.groups())
 
+    def rows(self, n: int) -> np.ndarray:
+        """``(n, width)`` bytes, each row the template."""
+        return np.tile(self.template, (n, 1))
+
     @property
     def width(self) -> int:
         """Bytes of one record's messages."""
         return len(self.template)
 
-    def fill(self, seq: np.ndarray, ns: np.ndarray, rows: np.ndarray) -> np.ndarray:
-        """``(n, width)`` bytes: the Message records of ``rows`` at times ``ns`` [ns] with sequence numbers ``seq``."""
-        n = len(ns)
-        out = np.empty(n, self.dtype)
-        raw = out.view(np.uint8).reshape(n, self.width)
-        raw[:] = self.template
+    def fill(self, seq: np.ndarray, ns: np.ndarray, columns: Sequence[np.ndarray], raw: np.ndarray) -> None:
+        """The Message records at times ``ns`` [ns] with sequence numbers ``seq`` of the record columns ``columns``
+        (blocks of them side by side: the rows, then /tf's) into ``raw``: contiguous ``(n, width)`` bytes that hold
+        the template already (:meth:`rows`), of which only the record's fields change."""
+        out = raw.reshape(-1).view(self.dtype)
         for name, first, count in self.floats:
-            out[name] = rows[:, first : first + count]
+            out[name] = _columns(columns, first, count)
         sec, nsec = np.divmod(ns, 1_000_000_000)
         for s, ns_name in self.stamps:
             out[s], out[ns_name] = sec, nsec
@@ -133,7 +136,19 @@ class RowLayout:
             out[name] = ns
         for name in self.seqs:
             out[name] = seq
-        return raw
+
+
+def _columns(blocks: Sequence[np.ndarray], first: int, count: int) -> np.ndarray:
+    """Record columns ``first`` .. ``first + count - 1`` of ``blocks`` side by side (all in one block: a run of
+    leaves is one channel's, and a channel's columns are in one block)."""
+    for block in blocks:
+        width = block.shape[1]
+        if first < width:
+            if first + count > width:
+                raise ValueError(f"record columns {first}..{first + count - 1} span two blocks")
+            return block[:, first : first + count]
+        first -= width
+    raise ValueError(f"record column {first} beyond the blocks")
 
 
 class _Fields:
@@ -186,14 +201,15 @@ class _Fields:
 
 def index_records(channels: Sequence[int], ns: np.ndarray, offsets: np.ndarray) -> bytes:
     """The MessageIndex record of each channel: ``offsets[i, c]`` is message (i, c)'s offset in the chunk."""
-    n = len(ns)
-    out = []
-    for c, channel in enumerate(channels):
-        head = np.zeros(1, INDEX_HEAD)
-        head["op"], head["len"], head["channel"], head["size"] = Opcode.MESSAGE_INDEX, 6 + 16 * n, channel, 16 * n
-        pairs = np.column_stack([ns, offsets[:, c]]).astype("<u8")
-        out += [head.tobytes(), pairs.tobytes()]
-    return b"".join(out)
+    n, m = len(ns), len(channels)
+    head = np.zeros(m, INDEX_HEAD)
+    head["op"], head["len"], head["channel"], head["size"] = Opcode.MESSAGE_INDEX, 6 + 16 * n, channels, 16 * n
+    pairs = np.empty((m, n, 2), "<u8")
+    pairs[:, :, 0], pairs[:, :, 1] = ns, offsets.T
+    out = np.empty((m, INDEX_HEAD.itemsize + 16 * n), np.uint8)
+    out[:, : INDEX_HEAD.itemsize] = head.view(np.uint8).reshape(m, INDEX_HEAD.itemsize)
+    out[:, INDEX_HEAD.itemsize :] = pairs.view(np.uint8).reshape(m, 16 * n)
+    return out.tobytes()
 
 
 #: the size a chunk of messages grows to before it is written (uncompressed): the records of several blocks, so
@@ -208,39 +224,47 @@ ZSTD_LEVEL = -3
 
 
 class BulkChunks:
-    """Writes blocks of records as the messages of a :class:`RowLayout`, row by row in time order, as chunks."""
+    """Writes blocks of records as the messages of a :class:`RowLayout`, row by row in time order, as chunks.
+
+    The pending records' messages are filled in place into one buffer of templates (its constant bytes are written
+    once), which grows as a block needs it."""
 
     def __init__(self, writer: Writer, layout: RowLayout) -> None:
         self.state, self.layout = WriterState(writer), layout
         self.compressor = zstandard.ZstdCompressor(level=ZSTD_LEVEL)
-        self.pending: list[tuple[np.ndarray, np.ndarray]] = []
-        self.pending_bytes = 0
         self.per_chunk = max(1, max(self.state.chunk_size, BULK_CHUNK) // layout.width)
+        self.buffer = layout.rows(self.per_chunk)
+        self.times: list[np.ndarray] = []
+        self.count = 0
 
-    def write(self, seq: np.ndarray, ns: np.ndarray, rows: np.ndarray) -> None:
-        """The messages of records ``rows`` at times ``ns`` [ns], sequence numbers ``seq``, on every channel;
-        written once a chunk's worth is pending (:meth:`flush` writes the rest)."""
-        if len(ns) == 0:
+    def write(self, seq: np.ndarray, ns: np.ndarray, columns: Sequence[np.ndarray]) -> None:
+        """The messages of records at times ``ns`` [ns], sequence numbers ``seq``, on every channel, from their
+        ``columns`` (:meth:`RowLayout.fill`); written once a chunk's worth is pending (:meth:`flush`: the rest)."""
+        n = len(ns)
+        if n == 0:
             return
-        data = self.layout.fill(seq, ns, rows)
-        self.pending.append((data, ns))
-        self.pending_bytes += data.nbytes
-        if self.pending_bytes >= BULK_CHUNK:
+        if self.count + n > len(self.buffer):
+            grown = self.layout.rows(max(2 * len(self.buffer), self.count + n))
+            grown[: self.count] = self.buffer[: self.count]
+            self.buffer = grown
+        self.layout.fill(seq, ns, columns, self.buffer[self.count : self.count + n])
+        self.times.append(ns)
+        self.count += n
+        if self.count * self.layout.width >= BULK_CHUNK:
             self.flush()
 
     def flush(self) -> None:
         """Write the pending records as chunks of up to ``BULK_CHUNK`` bytes, with the statistics of their messages."""
-        if not self.pending:
+        if not self.count:
             return
-        data = np.concatenate([d for d, _ in self.pending])
-        ns = np.concatenate([t for _, t in self.pending])
-        self.pending, self.pending_bytes = [], 0
-        n, width, channels = len(ns), self.layout.width, self.layout.channels
+        n, width, channels = self.count, self.layout.width, self.layout.channels
+        data, ns = self.buffer[:n], np.concatenate(self.times)
         self.state.flush()
         for a in range(0, n, self.per_chunk):
             b = min(n, a + self.per_chunk)
             offsets = np.arange(b - a)[:, None] * width + np.asarray(self.layout.starts)[None, :]
-            self._chunk(channels, ns[a:b], data[a:b].tobytes(), offsets)
+            self._chunk(channels, ns[a:b], memoryview(data[a:b].reshape(-1)), offsets)
+        self.times, self.count = [], 0
         stats = self.state.statistics
         if stats.message_count == 0:
             stats.message_start_time = int(ns[0])
@@ -250,7 +274,7 @@ class BulkChunks:
         for ch in channels:
             stats.channel_message_counts[ch] += n
 
-    def _chunk(self, channels: Sequence[int], ns: np.ndarray, data: bytes, offsets: np.ndarray) -> None:
+    def _chunk(self, channels: Sequence[int], ns: np.ndarray, data: memoryview, offsets: np.ndarray) -> None:
         """One Chunk record of the messages ``data``, then its MessageIndex records, and its ChunkIndex."""
         s = self.state
         packed = self.compressor.compress(data) if s.zstd else data

@@ -10,8 +10,9 @@ Foxglove, rosbags or ``ros2 bag`` decode them with no package installed. Field n
 /signals/<component> channels are lower-cased, other characters than ``[a-z0-9_]`` become ``_``.
 
 The messages of one channel all have the same size (fixed strings and array lengths), so their
-bytes are a template that the library serializes once (rosbags' CDR serializer, with sentinel
-values), in which a block of records is written at the float64 and time offsets by numpy.
+bytes are a template serialized once (by :func:`cdr`, which writes rosbags' CDR bytes, with sentinel
+values), in which a block of records is written at the float64 and time offsets by numpy. The
+standard types are those of :data:`STANDARD_DEFINITIONS` (ROS 2 Humble's, as rosbags has them).
 Reading inverts it: the first message is decoded by rosbags and re-serialized with sentinels to
 find the offsets; a channel whose messages differ in size is decoded message by message.
 """
@@ -36,7 +37,27 @@ from rosbags.typesys.store import Typestore
 
 from vafts_cosim.log.channels import JOINT_NAMES, BoundChannel
 
+#: the ROS 2 distribution whose standard types a log writes (rosbags' store of it: tests/test_log_ros2.py)
 STORE = Stores.ROS2_HUMBLE
+#: the standard types a log writes and their dependencies, each as ROS 2 Humble defines it (its ``ros2msg`` text as
+#: rosbags' :data:`STORE` generates it; tests/test_log_ros2.py checks them against that store): a store of these
+#: alone is built in a few ms, where rosbags' whole Humble store takes ~0.035 s of a run's start-up
+STANDARD_DEFINITIONS = {
+    "std_msgs/msg/Header": "builtin_interfaces/Time stamp\nstring frame_id\n",
+    "std_msgs/msg/String": "string data\n",
+    "sensor_msgs/msg/JointState": (
+        "std_msgs/Header header\nstring[] name\nfloat64[] position\nfloat64[] velocity\nfloat64[] effort\n"
+    ),
+    "geometry_msgs/msg/Vector3": "float64 x\nfloat64 y\nfloat64 z\n",
+    "geometry_msgs/msg/Wrench": "geometry_msgs/Vector3 force\ngeometry_msgs/Vector3 torque\n",
+    "geometry_msgs/msg/WrenchStamped": "std_msgs/Header header\ngeometry_msgs/Wrench wrench\n",
+    "geometry_msgs/msg/Quaternion": "float64 x\nfloat64 y\nfloat64 z\nfloat64 w\n",
+    "geometry_msgs/msg/Transform": "geometry_msgs/Vector3 translation\ngeometry_msgs/Quaternion rotation\n",
+    "geometry_msgs/msg/TransformStamped": (
+        "std_msgs/Header header\nstring child_frame_id\ngeometry_msgs/Transform transform\n"
+    ),
+    "tf2_msgs/msg/TFMessage": "geometry_msgs/TransformStamped[] transforms\n",
+}
 TIME = "builtin_interfaces/msg/Time"
 #: frames of /tf and the URDF: base (joint-1 axis) -> link1 (turret) -> link2 (upper arm) -> link3 (forearm) -> ee
 FRAMES = ("base", "link1", "link2", "link3", "ee")
@@ -47,10 +68,21 @@ CUSTOM = "vafts_msgs/msg/"
 Leaf = int | float | str | list[str]
 
 
+def standard_store() -> Typestore:
+    """A new store of the standard types of :data:`STANDARD_DEFINITIONS` (and builtin_interfaces' own)."""
+    store = get_typestore(Stores.EMPTY)
+    types: dict[str, Any] = {}
+    for name, text in STANDARD_DEFINITIONS.items():
+        types |= get_types_from_msg(text, name)
+    store.register(types)
+    return store
+
+
 @cache
 def typestore() -> Typestore:
-    """The standard ROS 2 (Humble) types of rosbags; custom types live in stores of their own (:func:`store_with`)."""
-    return get_typestore(STORE)
+    """The standard ROS 2 (Humble) types a log writes; custom types live in stores of their own
+    (:func:`store_with`), any other type a log holds is read from its own definition in the file."""
+    return standard_store()
 
 
 @cache
@@ -59,7 +91,7 @@ def store_with(typename: str, text: str) -> Typestore:
 
     One store per definition: two graphs' /signals channels may define one type name differently.
     """
-    store = get_typestore(STORE)
+    store = standard_store()
     parts = text.split(SEPARATOR)
     types = get_types_from_msg(parts[0], typename)
     for part in parts[1:]:
@@ -163,6 +195,55 @@ def build(
     return store.types[typename](**fields)
 
 
+#: the struct codes of the primitive types of a template, in CDR each aligned to its size
+CDR_PRIMITIVES = {
+    "bool": "?",
+    "byte": "B",
+    "char": "B",
+    "int8": "b",
+    "uint8": "B",
+    "int16": "h",
+    "uint16": "H",
+    "int32": "i",
+    "uint32": "I",
+    "int64": "q",
+    "uint64": "Q",
+    "float32": "f",
+    "float64": "d",
+}
+
+
+def cdr(store: Typestore, typename: str, msg: Any) -> bytes:
+    """``msg`` in little-endian CDR, the bytes of rosbags' ``serialize_cdr`` (tests/test_log_ros2.py checks them)
+    without the serializer that rosbags generates and compiles per type and store on first use."""
+    out = bytearray(b"\x00\x01\x00\x00")  # the encapsulation header: CDR, little endian
+    _cdr_fields(store, typename, msg, out)
+    return bytes(out)
+
+
+def _cdr_fields(store: Typestore, typename: str, msg: Any, out: bytearray) -> None:
+    for name, (node, detail) in store.fielddefs[typename][1]:
+        _cdr_value(store, node, detail, getattr(msg, name), out)
+
+
+def _cdr_value(store: Typestore, node: int, detail: Any, value: Any, out: bytearray) -> None:
+    """One field: a nested message (2), a primitive or string (1), a fixed array (3) or a sequence (4)."""
+    if node == 2:
+        _cdr_fields(store, detail, value, out)
+    elif node == 1 and detail[0] == "string":
+        data = value.encode()
+        out += bytes(-(len(out) - 4) % 4) + struct.pack("<I", len(data) + 1) + data + b"\x00"
+    elif node == 1:
+        code = CDR_PRIMITIVES[detail[0]]
+        out += bytes(-(len(out) - 4) % struct.calcsize(code)) + struct.pack("<" + code, value)
+    else:
+        (sub, sub_detail), _ = detail
+        if node == 4:
+            out += bytes(-(len(out) - 4) % 4) + struct.pack("<I", len(value))
+        for item in value:
+            _cdr_value(store, sub, sub_detail, item, out)
+
+
 def _sentinel(j: int) -> float:
     """A float64 whose 8 bytes are unlikely anywhere else in a message (distinct for each j)."""
     return struct.unpack("<d", struct.pack("<HHI", 0x5A5A, j, 0x7E3A_C4B1))[0]
@@ -195,7 +276,7 @@ def template(
         floats[path] = _sentinel(len(floats))
         return floats[path]
 
-    data = bytes(store.serialize_cdr(build(store, typename, value, count), typename))
+    data = cdr(store, typename, build(store, typename, value, count))
 
     def where(pattern: bytes, what: str) -> int:
         at = data.find(pattern)
