@@ -4,14 +4,16 @@ sweep: collision_damping
 jobs:
 - run: collision_damping/0
   command: vafts-sim engine=native log.reproducible=true scenario=collision controller=aftsmc
-    sim.duration=3.0 log.every=200 outer_loop=vac sim.step=5.0e-06 scenario.contact.damping=2.5
-  config_sha256: 09a1dd06638f6f37bd4c018e2a1afbc842cdd0ededf740fd97e306fab3973b68
+    sim.duration=3.0 log.every=200 outer_loop=vac sim.step=5.0e-06 experiment=sweep
+    experiment.record=all 'experiment.axes=["scenario.contact.damping=2.5,7.5"]'
+  config_sha256: f47483bd2590fc15dbaf4b90ef3ecaeb122e146313f6b6b5b1f798906a11c5cf
   ignored:
   - controller.smc
   - link
   - device
   - sim.isolate
   - log.check_space
+  - experiment.record
   config:
     plant:
       k:
@@ -174,7 +176,7 @@ jobs:
         - 0.0
         offset: -0.1
         stiffness: 2000.0
-        damping: 2.5
+        damping: 5.0
     engine:
       name: native
       ordering: gauss_seidel
@@ -262,280 +264,51 @@ jobs:
         controller.x_r: 0.0
         controller.xd_r: 0.0
         controller.xdd_r: 0.0
-    experiment: null
+    experiment:
+      name: sweep
+      samples: 64
+      sampler:
+        kind: sobol
+        seed: 0
+        position:
+        - - -0.98
+          - 0.98
+        - - 0.0
+          - 1.75
+        - - -0.81
+          - 1.25
+        velocity:
+        - - -2.0
+          - 2.0
+        - - -2.0
+          - 2.0
+        - - -2.0
+          - 2.0
+      point: null
+      search: null
+      axes:
+      - scenario.contact.damping=2.5,7.5
+      tune: null
+      after: 5.0
+      after_t_max: 1.0
+      halvings: 3
+      shards: 1
+      shard: 0
+      worst_logs: 0
+      convergence: 16
     export_ssp: null
 - run: collision_damping/1
   command: vafts-sim engine=native log.reproducible=true scenario=collision controller=aftsmc
-    sim.duration=3.0 log.every=200 outer_loop=vac sim.step=5.0e-06 scenario.contact.damping=7.5
-  config_sha256: 378177131f5ac351e211a9120afdce4ad4be11808a0f4f8010db3149bbd69edb
+    sim.duration=3.0 log.every=200 outer_loop=fixed_admittance sim.step=5.0e-06 experiment=sweep
+    experiment.record=all 'experiment.axes=["scenario.contact.damping=2.5,7.5"]'
+  config_sha256: 7c0b549ed28574c84368028e75f79a8cddb5f49c24ff09e1a5a58c5354f54c6b
   ignored:
   - controller.smc
   - link
   - device
   - sim.isolate
   - log.check_space
-  config:
-    plant:
-      k:
-      - 0.001798
-      - 0.000864
-      - 0.000486
-      - 0.002766
-      - 0.000308
-      - 0.002526
-      - 0.000652
-      - 0.164158
-      - 0.09405
-      - 0.117294
-      disturbance:
-        amplitude: 0.05235987755982989
-        frequency: 1.0
-      link_lengths:
-      - 0.135
-      - 0.135
-      friction:
-        enabled: false
-        viscous:
-        - 0.002
-        - 0.002
-        - 0.002
-        coulomb:
-        - 0.01
-        - 0.01
-        - 0.01
-        velocity: 0.01
-        scale: 1.0
-      end_stops:
-        enabled: false
-        lower:
-        - -0.98
-        - 0.0
-        - -0.81
-        upper:
-        - 0.98
-        - 1.75
-        - 1.25
-        stiffness: 1000.0
-        damping: 1.0
-    sensor:
-      counts: 15000
-      estimate: true
-      cutoff: 19.1
-      delay: 1
-    controller:
-      law: aftsmc
-      switching_form: continuous
-      adaptation: scalar
-      remedy:
-        kind: none
-        delta: 0.01
-        sigma: 0.1
-        theta_max: 1.0
-      torque_limit:
-      - 1000000.0
-      - 1000000.0
-      - 1000000.0
-      model:
-        k:
-        - 0.001798
-        - 0.000864
-        - 0.000486
-        - 0.002766
-        - 0.000308
-        - 0.002526
-        - 0.000652
-        - 0.164158
-        - 0.09405
-        - 0.117294
-        link_lengths:
-        - 0.135
-        - 0.135
-        mismatch:
-          kind: none
-          size: 0.0
-          seed: 0
-          direction:
-          - 1.0
-          - 1.0
-          - 1.0
-          - 1.0
-          - 1.0
-          - 1.0
-          - 1.0
-          - 1.0
-          - 1.0
-          - 1.0
-      aftsmc:
-        kc1:
-        - 1.5
-        - 1.5
-        - 1.5
-        kc2:
-        - 2.0
-        - 2.0
-        - 2.0
-        alpha: 0.7
-        beta: 1.1
-        eps: 0.3
-        kp: 10.0
-        k_robust: 8.0
-        a: 2.0
-        zeta: 2.3333333333333335
-        eta: 0.75
-        k1:
-        - 3.0
-        - 3.0
-        - 3.0
-        k2:
-        - 3.0
-        - 3.0
-        - 3.0
-    outer_loop:
-      mode: vac
-      params:
-        mass: 0.5
-        damping: 10.0
-        damping_min: 2.0
-        damping_max: 40.0
-        acc_min: 0.05
-        acc_max: 5.0
-        force_ref: 1.0
-    scenario:
-      name: collision
-      task_space: cartesian
-      q0:
-      - 0.8136724972797564
-      - 0.8136724972797564
-      - 0.8136724972797564
-      qd0:
-      - 0.0
-      - 0.0
-      - 0.0
-      reference:
-        offset:
-        - 0.6391395720803235
-        - 0.6391395720803235
-        - 0.6391395720803235
-        amplitude:
-        - 0.17453292519943295
-        - 0.17453292519943295
-        - 0.17453292519943295
-        omega:
-        - 3.141592653589793
-        - 3.141592653589793
-        - 3.141592653589793
-        phase:
-        - 0.0
-        - 0.0
-        - 0.0
-      contact:
-        enabled: true
-        normal:
-        - 1.0
-        - 0.0
-        - 0.0
-        offset: -0.1
-        stiffness: 2000.0
-        damping: 7.5
-    engine:
-      name: native
-      ordering: gauss_seidel
-      chunk: 2000
-      compiled: true
-      ring: 16384
-    ensemble:
-      width: auto
-      slots: 256
-      periods: 2000
-      backend: local
-      workers: null
-      address: null
-    sim:
-      step: 5.0e-06
-      duration: 3.0
-      substeps: 1
-      minor_tol: 0.0
-      torque_abort: 1000.0
-      on_discard: stop
-      max_halvings: 4
-    log:
-      every: 200
-      encoding: ros2
-      reproducible: true
-      progress_after: 3.0
-      progress_every: 10.0
-      live: false
-      live_host: 127.0.0.1
-      live_port: 8765
-      live_every: 20
-      live_rate: 1.0
-      live_wait: 0.0
-    graph:
-      name: paper_native
-      components:
-        plant:
-          kind: native
-          path: null
-          model: plant
-          link: null
-          step_multiple: 1
-          parameters_from: plant
-          parameters: {}
-        wall:
-          kind: native
-          path: null
-          model: wall
-          link: null
-          step_multiple: 1
-          parameters_from: wall
-          parameters: {}
-        controller:
-          kind: native
-          path: null
-          model: controller
-          link: null
-          step_multiple: 1
-          parameters_from: controller
-          parameters: {}
-      connections:
-      - src: plant.ee_position
-        dst: wall.ee_position
-        delay: 0
-      - src: plant.ee_velocity
-        dst: wall.ee_velocity
-        delay: 0
-      - src: plant.q
-        dst: controller.q
-        delay: 0
-      - src: plant.qd
-        dst: controller.qd
-        delay: 0
-      - src: wall.force
-        dst: controller.force
-        delay: 0
-      - src: wall.force
-        dst: plant.force
-        delay: 0
-      - src: controller.tau
-        dst: plant.tau
-        delay: 0
-      limits: []
-      open_inputs:
-        controller.x_r: 0.0
-        controller.xd_r: 0.0
-        controller.xdd_r: 0.0
-    experiment: null
-    export_ssp: null
-- run: collision_damping/2
-  command: vafts-sim engine=native log.reproducible=true scenario=collision controller=aftsmc
-    sim.duration=3.0 log.every=200 outer_loop=fixed_admittance sim.step=5.0e-06 scenario.contact.damping=2.5
-  config_sha256: 73033c2bd0664b31aaae8b2924aee39d7ba2f2dcb93af5862be7c307827c3b6d
-  ignored:
-  - controller.smc
-  - link
-  - device
-  - sim.isolate
-  - log.check_space
+  - experiment.record
   config:
     plant:
       k:
@@ -698,7 +471,7 @@ jobs:
         - 0.0
         offset: -0.1
         stiffness: 2000.0
-        damping: 2.5
+        damping: 5.0
     engine:
       name: native
       ordering: gauss_seidel
@@ -786,267 +559,36 @@ jobs:
         controller.x_r: 0.0
         controller.xd_r: 0.0
         controller.xdd_r: 0.0
-    experiment: null
-    export_ssp: null
-- run: collision_damping/3
-  command: vafts-sim engine=native log.reproducible=true scenario=collision controller=aftsmc
-    sim.duration=3.0 log.every=200 outer_loop=fixed_admittance sim.step=5.0e-06 scenario.contact.damping=7.5
-  config_sha256: 5b3511daa020b5c1e0c6429036baf44570c92676ffd055dd54c89c3519328af0
-  ignored:
-  - controller.smc
-  - link
-  - device
-  - sim.isolate
-  - log.check_space
-  config:
-    plant:
-      k:
-      - 0.001798
-      - 0.000864
-      - 0.000486
-      - 0.002766
-      - 0.000308
-      - 0.002526
-      - 0.000652
-      - 0.164158
-      - 0.09405
-      - 0.117294
-      disturbance:
-        amplitude: 0.05235987755982989
-        frequency: 1.0
-      link_lengths:
-      - 0.135
-      - 0.135
-      friction:
-        enabled: false
-        viscous:
-        - 0.002
-        - 0.002
-        - 0.002
-        coulomb:
-        - 0.01
-        - 0.01
-        - 0.01
-        velocity: 0.01
-        scale: 1.0
-      end_stops:
-        enabled: false
-        lower:
-        - -0.98
-        - 0.0
-        - -0.81
-        upper:
-        - 0.98
-        - 1.75
-        - 1.25
-        stiffness: 1000.0
-        damping: 1.0
-    sensor:
-      counts: 15000
-      estimate: true
-      cutoff: 19.1
-      delay: 1
-    controller:
-      law: aftsmc
-      switching_form: continuous
-      adaptation: scalar
-      remedy:
-        kind: none
-        delta: 0.01
-        sigma: 0.1
-        theta_max: 1.0
-      torque_limit:
-      - 1000000.0
-      - 1000000.0
-      - 1000000.0
-      model:
-        k:
-        - 0.001798
-        - 0.000864
-        - 0.000486
-        - 0.002766
-        - 0.000308
-        - 0.002526
-        - 0.000652
-        - 0.164158
-        - 0.09405
-        - 0.117294
-        link_lengths:
-        - 0.135
-        - 0.135
-        mismatch:
-          kind: none
-          size: 0.0
-          seed: 0
-          direction:
-          - 1.0
-          - 1.0
-          - 1.0
-          - 1.0
-          - 1.0
-          - 1.0
-          - 1.0
-          - 1.0
-          - 1.0
-          - 1.0
-      aftsmc:
-        kc1:
-        - 1.5
-        - 1.5
-        - 1.5
-        kc2:
-        - 2.0
-        - 2.0
-        - 2.0
-        alpha: 0.7
-        beta: 1.1
-        eps: 0.3
-        kp: 10.0
-        k_robust: 8.0
-        a: 2.0
-        zeta: 2.3333333333333335
-        eta: 0.75
-        k1:
-        - 3.0
-        - 3.0
-        - 3.0
-        k2:
-        - 3.0
-        - 3.0
-        - 3.0
-    outer_loop:
-      mode: fixed_admittance
-      params:
-        mass: 0.5
-        damping: 10.0
-        damping_min: 2.0
-        damping_max: 40.0
-        acc_min: 0.05
-        acc_max: 5.0
-        force_ref: 1.0
-    scenario:
-      name: collision
-      task_space: cartesian
-      q0:
-      - 0.8136724972797564
-      - 0.8136724972797564
-      - 0.8136724972797564
-      qd0:
-      - 0.0
-      - 0.0
-      - 0.0
-      reference:
-        offset:
-        - 0.6391395720803235
-        - 0.6391395720803235
-        - 0.6391395720803235
-        amplitude:
-        - 0.17453292519943295
-        - 0.17453292519943295
-        - 0.17453292519943295
-        omega:
-        - 3.141592653589793
-        - 3.141592653589793
-        - 3.141592653589793
-        phase:
-        - 0.0
-        - 0.0
-        - 0.0
-      contact:
-        enabled: true
-        normal:
-        - 1.0
-        - 0.0
-        - 0.0
-        offset: -0.1
-        stiffness: 2000.0
-        damping: 7.5
-    engine:
-      name: native
-      ordering: gauss_seidel
-      chunk: 2000
-      compiled: true
-      ring: 16384
-    ensemble:
-      width: auto
-      slots: 256
-      periods: 2000
-      backend: local
-      workers: null
-      address: null
-    sim:
-      step: 5.0e-06
-      duration: 3.0
-      substeps: 1
-      minor_tol: 0.0
-      torque_abort: 1000.0
-      on_discard: stop
-      max_halvings: 4
-    log:
-      every: 200
-      encoding: ros2
-      reproducible: true
-      progress_after: 3.0
-      progress_every: 10.0
-      live: false
-      live_host: 127.0.0.1
-      live_port: 8765
-      live_every: 20
-      live_rate: 1.0
-      live_wait: 0.0
-    graph:
-      name: paper_native
-      components:
-        plant:
-          kind: native
-          path: null
-          model: plant
-          link: null
-          step_multiple: 1
-          parameters_from: plant
-          parameters: {}
-        wall:
-          kind: native
-          path: null
-          model: wall
-          link: null
-          step_multiple: 1
-          parameters_from: wall
-          parameters: {}
-        controller:
-          kind: native
-          path: null
-          model: controller
-          link: null
-          step_multiple: 1
-          parameters_from: controller
-          parameters: {}
-      connections:
-      - src: plant.ee_position
-        dst: wall.ee_position
-        delay: 0
-      - src: plant.ee_velocity
-        dst: wall.ee_velocity
-        delay: 0
-      - src: plant.q
-        dst: controller.q
-        delay: 0
-      - src: plant.qd
-        dst: controller.qd
-        delay: 0
-      - src: wall.force
-        dst: controller.force
-        delay: 0
-      - src: wall.force
-        dst: plant.force
-        delay: 0
-      - src: controller.tau
-        dst: plant.tau
-        delay: 0
-      limits: []
-      open_inputs:
-        controller.x_r: 0.0
-        controller.xd_r: 0.0
-        controller.xdd_r: 0.0
-    experiment: null
+    experiment:
+      name: sweep
+      samples: 64
+      sampler:
+        kind: sobol
+        seed: 0
+        position:
+        - - -0.98
+          - 0.98
+        - - 0.0
+          - 1.75
+        - - -0.81
+          - 1.25
+        velocity:
+        - - -2.0
+          - 2.0
+        - - -2.0
+          - 2.0
+        - - -2.0
+          - 2.0
+      point: null
+      search: null
+      axes:
+      - scenario.contact.damping=2.5,7.5
+      tune: null
+      after: 5.0
+      after_t_max: 1.0
+      halvings: 3
+      shards: 1
+      shard: 0
+      worst_logs: 0
+      convergence: 16
     export_ssp: null

@@ -12,6 +12,7 @@ jobs:
   - device
   - sim.isolate
   - log.check_space
+  - experiment.record
   config:
     plant:
       k:
@@ -274,6 +275,7 @@ jobs:
   - device
   - sim.isolate
   - log.check_space
+  - experiment.record
   config:
     plant:
       k:
@@ -536,6 +538,7 @@ jobs:
   - device
   - sim.isolate
   - log.check_space
+  - experiment.record
   config:
     plant:
       k:
@@ -798,6 +801,7 @@ jobs:
   - device
   - sim.isolate
   - log.check_space
+  - experiment.record
   config:
     plant:
       k:
@@ -1060,6 +1064,7 @@ jobs:
   - device
   - sim.isolate
   - log.check_space
+  - experiment.record
   config:
     plant:
       k:
@@ -1322,6 +1327,7 @@ jobs:
   - device
   - sim.isolate
   - log.check_space
+  - experiment.record
   config:
     plant:
       k:

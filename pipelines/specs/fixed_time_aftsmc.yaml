@@ -3,13 +3,14 @@
 run: fixed_time_aftsmc
 command: vafts-sim engine=native log.reproducible=true experiment=fixed_time experiment.samples=256
   controller=aftsmc sim.step=2.0e-05
-config_sha256: ccf3c5060ebe11682acedccfe107fb04256d0fb248effc2e01a5fee814019ac1
+config_sha256: b10510cff3ce65482ce33d23aca0b32769c3ba11e0f4da98a5083fb0f2cf03f5
 ignored:
 - controller.smc
 - link
 - device
 - sim.isolate
 - log.check_space
+- experiment.record
 config:
   plant:
     k:
@@ -283,6 +284,7 @@ config:
     point: null
     search: null
     axes: []
+    tune: null
     after: 0.0
     after_t_max: 1.0
     halvings: 3

@@ -3,13 +3,14 @@
 run: fixed_time_aftsmc_printed
 command: vafts-sim engine=native log.reproducible=true experiment=fixed_time experiment.samples=128
   controller=aftsmc controller.switching_form=printed sim.step=2.0e-05
-config_sha256: fdc7ce4a9c685f27d404306a78f203a50a58d44bd2d94528eaa4b1cfb0468b12
+config_sha256: 16fbb1ff9ff83540c14387dcc51a42c82eb2c458ec53993c836c95d913480ed8
 ignored:
 - controller.smc
 - link
 - device
 - sim.isolate
 - log.check_space
+- experiment.record
 config:
   plant:
     k:
@@ -283,6 +284,7 @@ config:
     point: null
     search: null
     axes: []
+    tune: null
     after: 0.0
     after_t_max: 1.0
     halvings: 3

@@ -3,12 +3,13 @@
 run: fixed_time_smc
 command: vafts-sim engine=native log.reproducible=true experiment=fixed_time experiment.samples=128
   controller=smc sim.step=2.0e-05
-config_sha256: f4b27bea47ec345cef02439452456baafa44027595c5b4da2f918d1375cfd7a7
+config_sha256: ae18bd5ee42995132e9125949cc302d3a7f06ff3c1fc878a5d2ae184312e3546
 ignored:
 - link
 - device
 - sim.isolate
 - log.check_space
+- experiment.record
 config:
   plant:
     k:
@@ -296,6 +297,7 @@ config:
     point: null
     search: null
     axes: []
+    tune: null
     after: 0.0
     after_t_max: 1.0
     halvings: 3

@@ -10,6 +10,7 @@ ignored:
 - device
 - sim.isolate
 - log.check_space
+- experiment.record
 config:
   plant:
     k:

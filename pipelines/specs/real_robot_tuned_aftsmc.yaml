@@ -3,13 +3,14 @@
 run: real_robot_tuned_aftsmc
 command: vafts-sim engine=native log.reproducible=true scenario=real_robot_tuned controller=aftsmc
   outer_loop=none sim.duration=20.0
-config_sha256: 75a495b935ba6cd9d9485b0af027b7f40a5f3bec8df35331d39c02320757a09e
+config_sha256: a2547bfe179b1e2c944573c537e3a3faba4305d71a091a05ad8b45cf716ea9fd
 ignored:
 - controller.smc
 - link
 - device
 - sim.isolate
 - log.check_space
+- experiment.record
 config:
   plant:
     k:
@@ -66,7 +67,7 @@ config:
       kind: projection
       delta: 0.01
       sigma: 0.1
-      theta_max: 0.01674529789278357
+      theta_max: 0.004343844701085059
     torque_limit:
     - 0.4455
     - 0.4455
@@ -103,29 +104,29 @@ config:
         - 1.0
     aftsmc:
       kc1:
-      - 47.751354554572025
-      - 47.751354554572025
-      - 47.751354554572025
+      - 44.78815301414658
+      - 44.78815301414658
+      - 44.78815301414658
       kc2:
-      - 63.66847273942937
-      - 63.66847273942937
-      - 63.66847273942937
+      - 59.71753735219544
+      - 59.71753735219544
+      - 59.71753735219544
       alpha: 0.7
       beta: 1.1
       eps: 0.3
-      kp: 0.015089045471828863
-      k_robust: 0.0974779334829999
+      kp: 0.01488300970829369
+      k_robust: 0.10194408824821902
       a: 0.0
       zeta: 2.3333333333333335
       eta: 0.75
       k1:
-      - 0.017792649355585843
-      - 0.017792649355585843
-      - 0.017792649355585843
+      - 0.01876663007631466
+      - 0.01876663007631466
+      - 0.01876663007631466
       k2:
-      - 0.0017526291533630236
-      - 0.0017526291533630236
-      - 0.0017526291533630236
+      - 0.009145774176049616
+      - 0.009145774176049616
+      - 0.009145774176049616
   outer_loop:
     mode: none
     params:

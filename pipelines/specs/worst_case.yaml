@@ -3,13 +3,14 @@
 run: worst_case
 command: vafts-sim engine=native log.reproducible=true experiment=worst_case experiment.search.trials=256
   controller=aftsmc sim.step=2.0e-05
-config_sha256: 337277911c6609a3af802648c9fdd7db0e7d0d43e08eb7c85b586166acc411f3
+config_sha256: 80bb2e501c6a4c3ab372989d71cc1a69dbe7414652e13dbd90e6c141bd865713
 ignored:
 - controller.smc
 - link
 - device
 - sim.isolate
 - log.check_space
+- experiment.record
 config:
   plant:
     k:
@@ -286,7 +287,9 @@ config:
       batch: 32
       sampler: tpe
       seed: 0
+      startup: null
     axes: []
+    tune: null
     after: 0.0
     after_t_max: 1.0
     halvings: 3
