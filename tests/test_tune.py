@@ -4,6 +4,7 @@ the ensemble's measures against a single run's records, its committed result, an
 from __future__ import annotations
 
 import json
+import re
 import signal
 import subprocess
 import sys
@@ -150,12 +151,14 @@ def test_vafts_sim_tunes_checks_held_out_seeds_and_refuses_a_bad_key(tmp_path):
 @pytest.mark.slow
 def test_an_interrupted_search_keeps_the_trials_told_and_says_so(tmp_path):
     run = tmp_path / "run"
-    args = ["experiment=tune", "controller=smc", "experiment.search.trials=8", "experiment.search.batch=2"]
+    # 200 trials in batches of 2: far more batches than can run between a progress line and the signal
+    args = ["experiment=tune", "controller=smc", "experiment.search.trials=200", "experiment.search.batch=2"]
     args += ["experiment.tune.duration=6", "log.progress_after=0", "log.progress_every=1", f"hydra.run.dir={run}"]
     proc = subprocess.Popen([VAFTS_SIM, *args], cwd=tmp_path, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     try:
-        for line in proc.stderr:  # the progress lines; the second batch's total is 24 lanes
-            if "/24 lanes" in line:
+        for line in proc.stderr:  # the progress lines: a total of 24 lanes or more is the second batch or later
+            total = re.search(r"/(\d+) lanes", line)
+            if total and int(total.group(1)) >= 24:
                 break
         proc.send_signal(signal.SIGINT)
         _, err = proc.communicate(timeout=120)
@@ -166,4 +169,4 @@ def test_an_interrupted_search_keeps_the_trials_told_and_says_so(tmp_path):
         and err.strip().splitlines()[-1] == "vafts-sim: interrupted; the runs that finished are kept"
     )
     summary, trials = json.loads((run / "summary.json").read_text()), pd.read_csv(run / TRIALS)
-    assert summary["status"] == "interrupted" and summary["trials"] == len(trials) >= 2
+    assert summary["status"] == "interrupted" and 200 > summary["trials"] == len(trials) >= 2
