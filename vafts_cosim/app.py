@@ -10,11 +10,17 @@ from __future__ import annotations
 
 import argparse
 import gc
+import importlib
+import inspect
 import logging
 import os
+import pkgutil
 import signal
 import sys
+from collections import defaultdict
+from collections.abc import Iterator
 from pathlib import Path
+from types import ModuleType
 from typing import Any, NoReturn
 
 import hydra
@@ -29,6 +35,9 @@ from hydra.core.config_search_path import ConfigSearchPath, SearchPathQuery
 from hydra.core.global_hydra import GlobalHydra
 from hydra.core.hydra_config import HydraConfig
 from hydra.core.override_parser.overrides_parser import OverridesParser
+from hydra.core.plugins import Plugins, _is_concrete_plugin_type
+from hydra.core.singleton import Singleton
+from hydra.errors import MissingConfigException
 from hydra.experimental.callback import Callback
 from hydra.types import RunMode
 from omegaconf import DictConfig, OmegaConf
@@ -175,10 +184,10 @@ def cli() -> None:
     # run says what failed in its own line
     logging.raiseExceptions = False
     plain_when_redirected()
-    register_launchers()
     runs = not (args.help or args.hydra_help or args.cfg or args.info or args.shell_completion)
     if runs and not (hydras_own(args) or args.multirun) and single_run(args):
         return
+    register_launchers()
     if runs:
         path = args.config_path
         try:
@@ -238,17 +247,24 @@ def search_path(args: argparse.Namespace) -> ConfigSearchPath:
 def single_run(args: argparse.Namespace) -> bool:
     """A single run of a config composed once: Hydra's ``--run`` (``hydra._internal.utils._run_hydra``, hydra-core
     1.3, pinned) with the pre-check on the very config it runs, where Hydra alone would compose it twice (its run
-    mode, then the run) beside the pre-check's own composition. A config error is its one line.
+    mode, then the run) beside the pre-check's own composition. A config error is its one line. Hydra's plugins
+    are those of a run (:class:`RunPlugins`) unless the config names a launcher's or sweeper's config.
 
     False, with nothing done, for a config that asks for a multirun itself (``hydra.mode=MULTIRUN``).
     """
     name = args.config_name or "config"
+    Singleton._instances.setdefault(Plugins, RunPlugins())
     try:
         app = ComposedOnce.create_main_hydra2(detect_task_name(*task_origin()), search_path(args))
         with readable():
-            cfg = app.compose_config(name, args.overrides, run_mode=RunMode.RUN, with_log_configuration=True)
+            try:
+                cfg = app.compose_config(name, args.overrides, run_mode=RunMode.RUN, with_log_configuration=True)
+            except MissingConfigException:  # perhaps a config of the plugins left out: compose with them all
+                every_plugin()
+                cfg = app.compose_config(name, args.overrides, run_mode=RunMode.RUN, with_log_configuration=True)
         if cfg.hydra.mode == RunMode.MULTIRUN:
             GlobalHydra.instance().clear()
+            every_plugin()
             return False
         validate(cfg)
         wiring(cfg)
@@ -266,6 +282,57 @@ def single_run(args: argparse.Namespace) -> bool:
     finally:
         GlobalHydra.instance().clear()
     return True
+
+
+#: the ``hydra_plugins`` packages of launchers and sweepers (Hydra's plugins and this app's Ray launcher), which a
+#: single run never uses: their modules, with the configs they register, are about 0.09 s of CPU to import
+LAUNCHING_PLUGINS = frozenset(
+    {
+        "hydra_joblib_launcher",
+        "hydra_optuna_sweeper",
+        "hydra_ray_launcher",
+        "hydra_submitit_launcher",
+        "vafts_ray_launcher",
+    }
+)
+
+
+class RunPlugins(Plugins):
+    """Hydra's plugins for a single run: its scan (``Plugins._initialize``, hydra-core 1.3) without the packages of
+    :data:`LAUNCHING_PLUGINS`; a plugin module that cannot be imported leaves it to Hydra's whole scan and its
+    warning."""
+
+    def _initialize(self) -> None:
+        self.plugin_type_to_subclass_list = defaultdict(list)
+        self.class_name_to_class = {}
+        found, self.stats = self._scan_all_plugins(modules=[importlib.import_module("hydra._internal.core_plugins")])
+        try:
+            found += [c for m in run_plugin_modules() for _, c in inspect.getmembers(m) if _is_concrete_plugin_type(c)]
+        except ImportError:
+            super()._initialize()
+            return
+        for clazz in found:
+            self._register(clazz)
+
+
+def run_plugin_modules() -> Iterator[ModuleType]:
+    """The modules of ``hydra_plugins`` that Hydra's scan imports, but those of :data:`LAUNCHING_PLUGINS`."""
+    try:
+        namespace = importlib.import_module("hydra_plugins")
+    except ImportError:  # no plugin installed
+        return
+    for info in pkgutil.walk_packages(namespace.__path__, "hydra_plugins.", onerror=lambda name: None):
+        package = info.name.split(".")[1]
+        last = info.name.rpartition(".")[2]
+        if package not in LAUNCHING_PLUGINS and not (last.startswith("_") and not last.startswith("__")):
+            yield importlib.import_module(info.name)
+
+
+def every_plugin() -> None:
+    """Hydra's plugins of its whole scan (and this app's launcher) in place of a single run's."""
+    if isinstance(Singleton._instances.get(Plugins), RunPlugins):
+        del Singleton._instances[Plugins]
+    register_launchers()
 
 
 def task_origin() -> tuple[str | None, str | None]:

@@ -8,21 +8,26 @@ file it is one plain line every ``log.progress_every`` seconds, and no library w
 
 from __future__ import annotations
 
+import functools
 import json
 import logging
+import math
 import os
 import sys
+import threading
 import time
 from collections import Counter
 from pathlib import Path
-from typing import Any, TextIO
+from typing import TYPE_CHECKING, Any, TextIO
 
 from hydra.experimental.callback import Callback
 from omegaconf import DictConfig
-from tqdm import tqdm
 
 from vafts_cosim.errors import OUTCOME
 from vafts_cosim.results import is_lane
+
+if TYPE_CHECKING:
+    from tqdm import tqdm
 
 
 def say(line: str, *, failed: bool = False, stderr: bool = False, record: bool = True) -> None:
@@ -75,11 +80,22 @@ def progress(
 ) -> tqdm | LineProgress:
     """tqdm's bar on a terminal after ``delay`` s; in a file one line every ``every`` s; nothing if ``disable``."""
     file = sys.stderr if file is None else file
-    if disable or file.isatty():
-        return tqdm(
-            total=total, unit=unit, unit_scale=True, delay=delay, disable=disable, leave=False, file=file, desc=desc
-        )
+    if disable:
+        return LineProgress(total, unit, desc, math.inf, math.inf, file)  # never due
+    if file.isatty():
+        return terminal_bar()(total=total, unit=unit, unit_scale=True, delay=delay, leave=False, file=file, desc=desc)
     return LineProgress(total, unit, desc, delay, every, file)
+
+
+@functools.cache
+def terminal_bar() -> type[tqdm]:
+    """tqdm, imported for a bar only (a run redirected or quiet never loads it), with a thread lock: one process
+    writes the bar, and tqdm's default lock, a multiprocessing semaphore registered with a launcher's resource
+    tracker, would leak when a supervised run's child ends with ``os._exit`` (vafts_cosim.supervise)."""
+    from tqdm import tqdm
+
+    tqdm.set_lock(threading.RLock())
+    return tqdm
 
 
 def tally(summaries: list[dict[str, Any]]) -> str:

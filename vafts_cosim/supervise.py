@@ -21,11 +21,8 @@ import shutil
 import signal
 import struct
 import sys
-import threading
 from collections.abc import Callable, Iterator
 from typing import Any
-
-from tqdm import tqdm
 
 from vafts_cosim.interrupts import handling, note_signal, received
 
@@ -139,9 +136,6 @@ def _child(body: Callable[[], dict[str, Any]], trail: Trail, write: int) -> None
         os.setpgid(0, 0)
         _die_with_parent()
         faulthandler.disable()  # a launcher's (joblib's) dump of the crash would be a traceback; the parent says it
-        # tqdm's default lock is a multiprocessing semaphore, registered with a launcher's resource tracker:
-        # os._exit would leak it; one process writes the bar, so a thread lock does
-        tqdm.set_lock(threading.RLock())
         TRAIL = trail
         summary = body()
         with os.fdopen(write, "w") as pipe:
