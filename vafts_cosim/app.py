@@ -9,6 +9,8 @@ run exits with its status's code (:data:`EXIT_CODES`).
 from __future__ import annotations
 
 import argparse
+import atexit
+import contextlib
 import gc
 import importlib
 import inspect
@@ -17,6 +19,7 @@ import os
 import pkgutil
 import signal
 import sys
+import threading
 from collections import defaultdict
 from collections.abc import Iterator
 from pathlib import Path
@@ -185,8 +188,13 @@ def cli() -> None:
     logging.raiseExceptions = False
     plain_when_redirected()
     runs = not (args.help or args.hydra_help or args.cfg or args.info or args.shell_completion)
-    if runs and not (hydras_own(args) or args.multirun) and single_run(args):
-        return
+    if runs and not (hydras_own(args) or args.multirun):
+        try:
+            ran = single_run(args)
+        except SystemExit as exc:
+            leave(exc.code)
+        if ran:
+            leave(0)
     register_launchers()
     if runs:
         path = args.config_path
@@ -208,6 +216,22 @@ def cli() -> None:
         except KeyboardInterrupt:
             print("vafts-sim: interrupted; the runs that finished are kept", file=sys.stderr)
             sys.exit(EXIT_CODES["interrupted"])
+
+
+def leave(code: Any) -> NoReturn:
+    """End a single run's process as ``sys.exit(code)`` does, without the interpreter's teardown of every module
+    and object after it (about 0.05 s of CPU, docs/performance.md): the exit handlers run (logging's closes
+    app.log), the streams are flushed. With a thread besides the main one, the exit is ``sys.exit``'s."""
+    if threading.active_count() > 1:
+        sys.exit(code)
+    if code is not None and not isinstance(code, int):  # as sys.exit reports a message
+        print(code, file=sys.stderr)
+        code = 1
+    atexit._run_exitfuncs()
+    with contextlib.suppress(OSError, ValueError):
+        sys.stdout.flush()
+        sys.stderr.flush()
+    os._exit(code or 0)
 
 
 class ComposedOnce(Hydra):

@@ -6,6 +6,7 @@ import functools
 from collections.abc import Callable
 
 from vafts_cosim.blocks.controller import controller_block, robust_controller_block
+from vafts_cosim.blocks.names import MODEL_IDENTIFIERS
 from vafts_cosim.blocks.plant import plant_block
 from vafts_cosim.blocks.sensor import sensor_block
 from vafts_cosim.blocks.spec import BlockSpec
@@ -31,4 +32,4 @@ def block(name: str) -> BlockSpec:
 
 def by_model_identifier() -> dict[str, str]:
     """FMU model identifier -> native block name: our FMUs are these blocks."""
-    return {block(n).model_identifier: n for n in BLOCK_FACTORIES}
+    return {MODEL_IDENTIFIERS[n]: n for n in BLOCK_FACTORIES}

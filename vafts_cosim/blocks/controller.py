@@ -6,6 +6,7 @@ from collections.abc import Mapping
 
 import casadi as ca
 
+from vafts_cosim.blocks.names import MODEL_IDENTIFIERS
 from vafts_cosim.blocks.spec import BlockSpec, block_function, signature
 from vafts_cosim.controllers.admittance import OUTER_LOOPS
 from vafts_cosim.controllers.controller import (
@@ -60,7 +61,7 @@ def controller_block(robust: bool = False) -> BlockSpec:
     suffix = "_robust" if robust else ""
     return BlockSpec(
         name="controller" + suffix,
-        model_identifier="VaftsController" + ("Robust" if robust else ""),
+        model_identifier=MODEL_IDENTIFIERS["controller" + suffix],
         description="Variable admittance + adaptive fixed-time SMC of Gao et al. (Robotica 2024), one sample per step"
         + (", with a robust adaptive law (docs/model.md D30-D32)" if robust else ""),
         input_groups=(("INPUT", CTRL_INPUT), ("REFERENCE", CTRL_REFERENCE)),

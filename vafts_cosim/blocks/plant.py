@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import casadi as ca
 
+from vafts_cosim.blocks.names import MODEL_IDENTIFIERS
 from vafts_cosim.blocks.spec import BlockSpec, Invariant, block_function, signature
 from vafts_cosim.layout import Field, Layout
 from vafts_cosim.models.omni import (
@@ -36,7 +37,7 @@ def plant_block() -> BlockSpec:
     args = [("t", t), ("h", h), ("x", x), ("u", u), ("p", p)]
     return BlockSpec(
         name="plant",
-        model_identifier="VaftsOmniPlant",
+        model_identifier=MODEL_IDENTIFIERS["plant"],
         description="PHANToM Omni dynamics of Gao et al. (Robotica 2024), (48)-(52), fixed-step RK4",
         input_groups=(("INPUT", PLANT_INPUT),),
         outputs=PLANT_OUTPUT,

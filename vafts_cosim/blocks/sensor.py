@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import casadi as ca
 
+from vafts_cosim.blocks.names import MODEL_IDENTIFIERS
 from vafts_cosim.blocks.spec import BlockSpec, block_function, signature
 from vafts_cosim.layout import Field, Layout
 from vafts_cosim.models.sensor import SENSOR_INPUT, SENSOR_OUTPUT, SENSOR_PARAMS, SENSOR_STATE, sensor_functions
@@ -35,7 +36,7 @@ def sensor_block() -> BlockSpec:
     args = [("t", t), ("x", x), ("u", u), ("p", p)]
     return BlockSpec(
         name="sensor",
-        model_identifier="VaftsSensor",
+        model_identifier=MODEL_IDENTIFIERS["sensor"],
         description="Joint sensing of the PHANToM Omni: encoder counts, velocity from positions, one tick late",
         input_groups=(("INPUT", SENSOR_INPUT),),
         outputs=SENSOR_OUTPUT,

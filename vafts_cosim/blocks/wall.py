@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from vafts_cosim.blocks.names import MODEL_IDENTIFIERS
 from vafts_cosim.blocks.spec import BlockSpec, block_function, signature
 from vafts_cosim.layout import Field, Layout
 from vafts_cosim.models.contact import WALL_PARAMS, wall_force
@@ -16,7 +17,7 @@ def wall_block() -> BlockSpec:
     t, _, x, u, p = signature(Layout(()), WALL_INPUT, WALL_PARAMS)
     return BlockSpec(
         name="wall",
-        model_identifier="VaftsWall",
+        model_identifier=MODEL_IDENTIFIERS["wall"],
         description="Contact environment: a wall with stiffness and damping, read by an end-effector F/T sensor",
         input_groups=(("INPUT", WALL_INPUT),),
         outputs=WALL_OUTPUT,

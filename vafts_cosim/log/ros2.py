@@ -68,13 +68,19 @@ CUSTOM = "vafts_msgs/msg/"
 Leaf = int | float | str | list[str]
 
 
-def standard_store() -> Typestore:
-    """A new store of the standard types of :data:`STANDARD_DEFINITIONS` (and builtin_interfaces' own)."""
-    store = get_typestore(Stores.EMPTY)
+@cache
+def standard_types() -> dict[str, Any]:
+    """The parse trees of :data:`STANDARD_DEFINITIONS`, parsed once per process (every store registers them)."""
     types: dict[str, Any] = {}
     for name, text in STANDARD_DEFINITIONS.items():
         types |= get_types_from_msg(text, name)
-    store.register(types)
+    return types
+
+
+def standard_store() -> Typestore:
+    """A new store of the standard types of :data:`STANDARD_DEFINITIONS` (and builtin_interfaces' own)."""
+    store = get_typestore(Stores.EMPTY)
+    store.register(dict(standard_types()))
     return store
 
 
