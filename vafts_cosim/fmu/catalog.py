@@ -14,8 +14,6 @@ from pathlib import Path
 from fmpy import read_model_description
 from fmpy.model_description import ModelDescription
 
-from vafts_cosim.fmu.model_description import model_description
-from vafts_cosim.fmu.spec import fmu_specs
 from vafts_cosim.paths import fmu_dir
 
 #: file name of each of our FMUs -> its key in fmu_specs()
@@ -37,10 +35,13 @@ def own_fmu(path: Path) -> tuple[str, str] | None:
 
 
 def planned_description(key: str, version: str) -> ModelDescription:
-    """The modelDescription our FMU ``key`` of FMI ``version`` will have (ports, variables, value references)."""
-    text = model_description(
-        fmu_specs()[key], "{00000000-0000-0000-0000-000000000000}", "vafts-cosim", ["sources.c"], version
-    )
+    """The modelDescription our FMU ``key`` of FMI ``version`` will have (ports, variables, value references).
+
+    Its declarations load here, for an FMU not built yet: a run over built FMUs reads theirs from the files."""
+    from vafts_cosim.fmu.model_description import model_description
+    from vafts_cosim.fmu.spec import fmu_specs
+
+    text = model_description(fmu_specs()[key], PLANNED_GUID, "vafts-cosim", ["sources.c"], version)
     with tempfile.TemporaryDirectory(prefix="vafts-md-") as tmp:
         xml = Path(tmp) / "modelDescription.xml"
         xml.write_text(text)
