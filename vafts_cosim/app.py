@@ -8,6 +8,13 @@ run exits with its status's code (:data:`EXIT_CODES`).
 
 from __future__ import annotations
 
+import os
+
+# a run's linear algebra is of 3-vectors (the compiled core and the FMUs do the rest), and OpenBLAS's thread pool
+# costs about 0.05 s of CPU to start (docs/performance.md): one thread, unless the user chose; read when numpy
+# loads (below, with the config schema)
+os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
+
 import argparse
 import atexit
 import contextlib
@@ -15,7 +22,6 @@ import gc
 import importlib
 import inspect
 import logging
-import os
 import pkgutil
 import signal
 import sys
