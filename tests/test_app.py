@@ -19,7 +19,7 @@ from master_support import NATIVE, cli, run_outputs
 from omegaconf import OmegaConf
 from test_bad_input import PARALLEL
 
-from vafts_cosim.app import HYDRA_FLAGS, hydra_args
+from vafts_cosim.app import EXIT_CODES, HYDRA_FLAGS, hydra_args
 from vafts_cosim.config.compose import load_config
 from vafts_cosim.log import McapLog, read_log
 from vafts_cosim.observers.contact import contact_metrics
@@ -307,6 +307,65 @@ def test_a_single_run_composes_its_config_once_as_hydra_would(tmp_path):
     bad = subprocess.run([sys.executable, "-c", COUNTING, "sim.stepp=1"], cwd=tmp_path, capture_output=True, text=True)
     assert bad.returncode == 1 and bad.stderr.splitlines()[0].startswith("vafts-sim: unknown key sim.stepp")
     assert bad.stderr.strip().splitlines()[-1] == "compositions: 1" and not (tmp_path / "outputs").exists()
+
+
+#: a vafts-sim that prints, at exit, the modules it loaded of those a run over built FMUs must not load, and its
+#: threads (Linux): OpenBLAS's pool would be more than the main one
+LOADED = """
+import atexit, os, sys
+from vafts_cosim.app import LAUNCHING_PLUGINS, cli
+def loaded():
+    names = [m for m in sys.modules if m.split(".")[0] in ("tqdm", "optuna", "ray", "submitit", "pandas")
+             or m.startswith("vafts_cosim.fmu.spec")
+             or (m.startswith("hydra_plugins.") and m.count(".") > 1 and m.split(".")[1] in LAUNCHING_PLUGINS)]
+    print("loaded:", sorted(names), "threads:", len(os.listdir("/proc/self/task")), file=sys.stderr)
+atexit.register(loaded)
+sys.argv = ["vafts-sim", *sys.argv[1:]]
+cli()
+"""
+
+
+@pytest.mark.slow
+def test_a_single_run_loads_no_launcher_and_no_bar(tmp_path):
+    """A single run over built FMUs (issue 26: start-up) imports no launcher or sweeper plugin module, no tqdm (its
+    output is a file) and not the FMU declarations; numpy's BLAS starts no thread; the exit handlers run (the
+    last line is the one above, app.log is closed with the outcome line), the exit codes are the statuses'."""
+    out = tmp_path / "run"
+    args = ["engine=master", "sim.duration=0.002", f"hydra.run.dir={out}", "sim.isolate=false"]
+    proc = subprocess.run([sys.executable, "-c", LOADED, *args], cwd=tmp_path, capture_output=True, text=True)
+    assert proc.returncode == 0, proc.stderr
+    assert proc.stderr.strip().splitlines()[-1] == "loaded: [] threads: 1"
+    assert run_outputs(out)[0]["status"] == "ok"
+    assert (out / "app.log").read_text().strip().splitlines()[-1].endswith(proc.stdout.strip().splitlines()[-1])
+    diverged = [*args[:2], f"hydra.run.dir={tmp_path / 'diverged'}", "sim.torque_abort=1e-9"]
+    proc = subprocess.run([sys.executable, "-c", LOADED, *diverged], cwd=tmp_path, capture_output=True, text=True)
+    assert proc.returncode == EXIT_CODES["diverged"] and proc.stderr.strip().endswith("loaded: [] threads: 1")
+    assert "[diverged]" in (tmp_path / "diverged" / "app.log").read_text()
+
+
+@pytest.mark.slow
+def test_a_single_run_may_name_a_launcher(tmp_path):
+    """A single run whose config names a launcher plugin's config (left out of a run's plugin scan) composes again
+    with every plugin: it runs, and Hydra's record names that launcher."""
+    pytest.importorskip("hydra_plugins.hydra_joblib_launcher")
+    out = tmp_path / "run"
+    proc = cli("engine=master", "sim.duration=0.002", "hydra/launcher=joblib", f"hydra.run.dir={out}", cwd=tmp_path)
+    assert proc.returncode == 0, proc.stderr
+    assert OmegaConf.load(out / ".hydra" / "hydra.yaml").hydra.runtime.choices["hydra/launcher"] == "joblib"
+    assert run_outputs(out)[0]["status"] == "ok"
+
+
+def test_a_runs_plugins_are_hydras_but_the_launchers():
+    """app.RunPlugins finds every plugin of Hydra's own scan but those of the launcher and sweeper packages."""
+    from hydra.core.plugins import Plugins
+
+    from vafts_cosim.app import LAUNCHING_PLUGINS, RunPlugins
+
+    ours = set(RunPlugins().class_name_to_class)
+    hydras = set(Plugins.instance().class_name_to_class)
+    left_out = {n for n in hydras if n.startswith("hydra_plugins.") and n.split(".")[1] in LAUNCHING_PLUGINS}
+    assert "hydra._internal.core_plugins.file_config_source.FileConfigSource" in ours
+    assert ours == hydras - left_out and left_out
 
 
 @pytest.mark.slow
