@@ -15,7 +15,8 @@ graph=paper_native for the native blocks) at the same step; its wiring comes fro
   engine=native, as a user starts it (a subprocess of the console script);
 * a whole 4 s ``vafts-sim engine=master`` run (log at 1 kHz) beside a whole FMPy run of the container FMU
   (``fmpy.simulate_fmu`` in a fresh ``python -c`` process, outputs recorded at 1 kHz), both timed alike (CPU
-  time of the child process, start to exit), and both again over 2 ms: their start-up and exit alone.
+  time of the child process, start to exit), and both again over 2 ms: their start-up and exit alone. The
+  project's modules are compiled to bytecode first, as an install compiles them (FMPy's are).
 
 Lines are the best of three timed runs, set-up left out (an executor is timed between its first and
 last progress report; the container as the difference between a long and a short run). Times are CPU
@@ -29,6 +30,7 @@ Usage: ``.venv/bin/python benchmarks/bench_step.py [--steps N] [--full-duration 
 from __future__ import annotations
 
 import argparse
+import compileall
 import ctypes
 import json
 import resource
@@ -45,6 +47,7 @@ import numpy as np
 from fmpy import extract, read_model_description
 from fmpy.fmi2 import FMU2Slave
 
+import vafts_cosim
 from vafts_cosim.components.native import NativeBlock, advance, output_update, with_fixed
 from vafts_cosim.config.compose import load_config
 from vafts_cosim.engines.fused import compose
@@ -172,6 +175,14 @@ def fmpy_container_run(duration: float) -> float:
     return best
 
 
+def compile_bytecode() -> None:
+    """The project's modules compiled to bytecode, as an install compiles them (pip does; FMPy's are): in a checkout
+    without ``__pycache__`` (``PYTHONDONTWRITEBYTECODE``) every timed run would compile each module anew, ~0.1 s."""
+    for package in (Path(vafts_cosim.__file__).parent, Path(vafts_cosim.__file__).parent.parent / "hydra_plugins"):
+        if package.is_dir():
+            compileall.compile_dir(package, quiet=1)
+
+
 def children_cpu() -> float:
     """User plus system CPU seconds of the finished child processes."""
     usage = resource.getrusage(resource.RUSAGE_CHILDREN)
@@ -234,6 +245,7 @@ def main() -> None:
         "native (fused)": per_step_engine(["engine=native"], 20 * n),
     }
     us = {k: v * 1e6 for k, v in us.items()}
+    compile_bytecode()
     full = {e: full_run(e, args.full_duration) for e in ("master", "native")}
     whole = {"vafts-sim engine=master": full_run("master", WHOLE_RUN), "FMPy container": fmpy_container_run(WHOLE_RUN)}
     fixed = {"vafts-sim engine=master": full_run("master", START_UP), "FMPy container": fmpy_container_run(START_UP)}
