@@ -283,7 +283,8 @@ def single_run(args: argparse.Namespace) -> bool:
     False, with nothing done, for a config that asks for a multirun itself (``hydra.mode=MULTIRUN``).
     """
     name = args.config_name or "config"
-    Singleton._instances.setdefault(Plugins, RunPlugins())
+    if Plugins not in Singleton._instances:  # Hydra's registry: a run's, not cached as a Singleton of its own
+        Singleton._instances[Plugins] = type.__call__(RunPlugins)
     try:
         app = ComposedOnce.create_main_hydra2(detect_task_name(*task_origin()), search_path(args))
         with readable():
