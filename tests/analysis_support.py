@@ -78,6 +78,11 @@ def tracking_columns(level: float, duration: float = 8.0, settle: float = 2.0) -
     tau = np.zeros((len(t), 3))
     tau[:, 2] = 0.1 * np.cos(2 * np.pi * t)
     tau[0, 2] = 5.0
+    return columns_on_cosine(t, e, tau)
+
+
+def columns_on_cosine(t: np.ndarray, e: np.ndarray, tau: np.ndarray) -> dict[str, np.ndarray]:
+    """The logged columns of error ``e`` and torque ``tau`` at ``t`` about the reference 0.64 + 0.17 cos(pi t)."""
     ref = np.outer(0.64 + 0.17 * np.cos(np.pi * t), np.ones(3))
     ref_v = np.outer(-0.17 * np.pi * np.sin(np.pi * t), np.ones(3))
     return {

@@ -3,14 +3,13 @@
 from __future__ import annotations
 
 import json
-import os
 import subprocess
-import sys
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 import yaml
+from cli_support import script
 from omegaconf import DictConfig
 
 from vafts_cosim.config.compose import load_config
@@ -53,11 +52,8 @@ class Capture:
 
 
 def cli(*args: str, cwd: Path, timeout: float = 120) -> subprocess.CompletedProcess[str]:
-    """``vafts-sim ARGS`` (as ``python -m vafts_cosim``) in ``cwd``."""
-    env = {**os.environ, "PYTHONUNBUFFERED": "1"}
-    return subprocess.run(
-        [sys.executable, "-m", "vafts_cosim", *args], cwd=cwd, capture_output=True, text=True, timeout=timeout, env=env
-    )
+    """``vafts-sim ARGS`` in ``cwd``, its output unbuffered."""
+    return script("vafts-sim", *args, cwd=cwd, timeout=timeout, env={"PYTHONUNBUFFERED": "1"})
 
 
 def run_outputs(run_dir: Path) -> tuple[dict[str, Any], dict[str, Any], dict[str, dict[str, str]]]:

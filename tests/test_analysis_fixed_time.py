@@ -3,13 +3,12 @@
 from __future__ import annotations
 
 import json
-import subprocess
-import sys
 
 import numpy as np
 import pandas as pd
 import pytest
 import yaml
+from cli_support import script
 from omegaconf import OmegaConf
 
 from vafts_cosim.analysis import fixed_time
@@ -101,15 +100,11 @@ def test_a_broken_experiment_directory_is_skipped_with_its_reason(tmp_path):
     assert [s.reason for s in skipped] == ["missing"]
 
 
-def cli(*args, cwd):
-    return subprocess.run([sys.executable, "-m", *args], cwd=cwd, capture_output=True, text=True, timeout=300)
-
-
 @pytest.mark.slow
 def test_vafts_report_writes_the_section_of_a_small_experiment(tmp_path):
     run = tmp_path / "exp"
-    proc = cli(
-        "vafts_cosim",
+    proc = script(
+        "vafts-sim",
         "experiment=fixed_time",
         "experiment.samples=3",
         "ensemble.workers=2",  # shards in two spawned worker processes
@@ -124,7 +119,7 @@ def test_vafts_report_writes_the_section_of_a_small_experiment(tmp_path):
     table = pd.read_csv(run / TABLE)
     assert list(table["class"]) == ["settled"] * 3 and (table["settling_time"] < T_MAX).all()
     out = tmp_path / "report"
-    proc = cli("vafts_cosim.analysis.report", str(run), "--out", str(out), cwd=tmp_path)
+    proc = script("vafts-report", str(run), "--out", str(out), cwd=tmp_path)
     assert proc.returncode == 0, proc.stderr
     text = (out / "REPORT.md").read_text()
     section = text[text.index("## Fixed-time verification") : text.index("## Figures")]
@@ -167,8 +162,8 @@ def test_a_sample_that_diverges_at_every_step_leaves_the_claim_holding_only_wher
 def test_shards_of_a_sweep_are_joined_into_one_experiment(tmp_path):
     sweep = tmp_path / "sweep"
     args = ["experiment=fixed_time", "experiment.samples=2", "experiment.shards=2", "experiment.shard=range(0,2)"]
-    proc = cli(
-        "vafts_cosim", "-m", *args, "experiment.convergence=0", *NARROW, f"hydra.sweep.dir={sweep}", cwd=tmp_path
+    proc = script(
+        "vafts-sim", "-m", *args, "experiment.convergence=0", *NARROW, f"hydra.sweep.dir={sweep}", cwd=tmp_path
     )
     assert proc.returncode == 0, proc.stderr
     assert [len(pd.read_csv(sweep / str(i) / TABLE)) for i in range(2)] == [1, 1]

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from analysis_support import tracking_columns, write_run
+from analysis_support import columns_on_cosine, tracking_columns, write_run
 
 from vafts_cosim.analysis.metrics import analyse
 from vafts_cosim.analysis.real_robot import mean_drift, robot_table, sensitivity_table
@@ -31,16 +31,7 @@ def robot_columns(amplitude: float, ramp: float) -> dict[str, np.ndarray]:
     t = np.arange(round(DURATION / STEP) + 1) * STEP
     e = np.zeros((len(t), 3))
     e[:, 2] = np.where(t < 0.5, 0.1, amplitude * np.cos(2 * np.pi * t) + ramp * t)
-    ref = np.outer(0.64 + 0.17 * np.cos(np.pi * t), np.ones(3))
-    ref_v = np.outer(-0.17 * np.pi * np.sin(np.pi * t), np.ones(3))
-    tau = np.outer(0.1 * np.cos(2 * np.pi * t), np.ones(3))
-    return {
-        "controller.error": e,
-        "controller.tau": tau,
-        "plant.q": ref + e,
-        "controller.x_d": ref,
-        "controller.xd_d": ref_v,
-    }
+    return columns_on_cosine(t, e, np.outer(0.1 * np.cos(2 * np.pi * t), np.ones(3)))
 
 
 def write(directory, overrides: list[str], amplitude: float, ramp: float = 0.0) -> None:

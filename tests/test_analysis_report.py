@@ -7,12 +7,11 @@ import io
 import json
 import os
 import shutil
-import subprocess
-import sys
 
 import pandas as pd
 import pytest
 from analysis_support import collision_columns, tracking_columns, write_run
+from cli_support import script
 from mcap.writer import Writer
 
 from vafts_cosim import rundir
@@ -157,13 +156,13 @@ def test_table1_row_traces_to_run_and_config(tmp_path):
 def test_a_sweep_report_names_runs_rows_and_lines_by_the_swept_values(tmp_path):
     """A real sweep of the step, AFTSMC only, through the console scripts a user runs."""
     sweep = tmp_path / "sweep"
-    sim = [sys.executable, "-m", "vafts_cosim", "-m", "sim.step=2e-5,1e-5", "sim.duration=0.05"]
-    proc = subprocess.run([*sim, f"hydra.sweep.dir={sweep}"], cwd=tmp_path, capture_output=True, text=True, timeout=300)
+    proc = script(
+        "vafts-sim", "-m", "sim.step=2e-5,1e-5", "sim.duration=0.05", f"hydra.sweep.dir={sweep}", cwd=tmp_path
+    )
     assert proc.returncode == 0, proc.stderr
     summary = json.loads((sweep / "1" / "summary.json").read_text())
     assert summary["swept"] == ["sim.step"] and "sim.step=1e-05" in summary["overrides"]
-    report = [sys.executable, "-m", "vafts_cosim.analysis.report", str(sweep), "--out", str(tmp_path / "rep")]
-    proc = subprocess.run(report, cwd=tmp_path, capture_output=True, text=True, timeout=300)
+    proc = script("vafts-report", str(sweep), "--out", str(tmp_path / "rep"), cwd=tmp_path)
     assert proc.returncode == 0, proc.stderr
     text = (tmp_path / "rep" / "REPORT.md").read_text()
     assert "Swept keys (overrides whose values differ among the runs, or that a multirun swept): `sim.step`." in text

@@ -14,7 +14,6 @@ import shutil
 import signal
 import socket
 import subprocess
-import sys
 import time
 import zipfile
 from collections.abc import Callable
@@ -23,29 +22,17 @@ from typing import Any
 
 import pytest
 import yaml
+from cli_support import BIN, script
 from conftest import build_gain_fmu
 
 from vafts_cosim.app import EXIT_CODES
 from vafts_cosim.log import TruncatedLogWarning, load_log, read_log
 
-BIN = Path(sys.executable).parent
 SHORT = ("sim.duration=0.002",)
 NATIVE_GRAPH = ("engine=master", "graph=paper_native")
 ENGINES = {"native": ("engine=native", "engine.chunk=200"), "master": NATIVE_GRAPH}
 #: a parallel launcher's overrides for two jobs at once (Ray: a local Ray of two CPUs, whatever the machine has)
 PARALLEL = {"joblib": ("hydra.launcher.n_jobs=2",), "ray": ("+hydra.launcher.ray.init.num_cpus=2",)}
-
-
-def script(name: str, *args: str, cwd: Path, env: dict[str, str] | None = None) -> subprocess.CompletedProcess[str]:
-    """Console script ``name`` of this environment with ``args``, run in ``cwd``."""
-    return subprocess.run(
-        [str(BIN / name), *args],
-        cwd=cwd,
-        capture_output=True,
-        text=True,
-        timeout=180,
-        env={**os.environ, **(env or {})},
-    )
 
 
 def started(name: str, *args: str, cwd: Path) -> subprocess.Popen[str]:
@@ -108,6 +95,15 @@ def graph_dir(tmp: Path, graph: dict[str, Any], name: str = "mine") -> str:
     (tmp / "conf" / "graph").mkdir(parents=True, exist_ok=True)
     (tmp / "conf" / "graph" / f"{name}.yaml").write_text(yaml.safe_dump({"name": name, **graph}))
     return f"hydra.searchpath=[file://{tmp / 'conf'}]"
+
+
+def run_graph(
+    tmp: Path, graph: dict[str, Any], *args: str, env: dict[str, str] | None = None
+) -> tuple[subprocess.CompletedProcess[str], Path]:
+    """``vafts-sim`` on the user's graph ``graph`` (engine=master, 2 ms) in ``tmp``; the run and its directory."""
+    run = tmp / "run"
+    overrides = (*SHORT, "engine=master", graph_dir(tmp, graph), "graph=mine", f"hydra.run.dir={run}", *args)
+    return script("vafts-sim", *overrides, cwd=tmp, env=env), run
 
 
 @pytest.fixture(scope="module")
@@ -214,9 +210,7 @@ def test_a_broken_or_refused_fmu_leaves_nothing_behind(tmp_path, gain_fmu, fault
                     dst.writestr(item, src.read(item))
     scratch = tmp_path / "tmp"
     scratch.mkdir()
-    run = tmp_path / "run"
-    args = (*SHORT, "engine=master", graph_dir(tmp_path, gains(fmu)), "graph=mine", f"hydra.run.dir={run}")
-    proc = script("vafts-sim", *args, cwd=tmp_path, env={"TMPDIR": str(scratch)})
+    proc, run = run_graph(tmp_path, gains(fmu), env={"TMPDIR": str(scratch)})
     clean(proc, EXIT_CODES["error"])
     expected = {
         "junk": "is not a readable FMU (BadZipFile",
@@ -231,17 +225,8 @@ def test_a_broken_or_refused_fmu_leaves_nothing_behind(tmp_path, gain_fmu, fault
 
 @pytest.mark.slow
 def test_a_feedthrough_cycle_is_refused_naming_it(tmp_path, gain_fmu):
-    run = tmp_path / "run"
     graph = gains(gain_fmu, ("a.y", "b.u"), ("b.y", "a.u"))
-    proc = script(
-        "vafts-sim",
-        *SHORT,
-        "engine=master",
-        graph_dir(tmp_path, graph),
-        "graph=mine",
-        f"hydra.run.dir={run}",
-        cwd=tmp_path,
-    )
+    proc, run = run_graph(tmp_path, graph)
     clean(proc, EXIT_CODES["error"])
     assert "direct-feedthrough cycle" in result(proc) and summary(run)["status"] == "error"
     finished_log(run)
@@ -354,17 +339,8 @@ def test_shell_completion_install_is_not_read_as_a_key(tmp_path):
 
 @pytest.mark.slow
 def test_a_foreign_graph_is_named_by_its_graph_with_only_its_metrics(tmp_path, gain_fmu):
-    run = tmp_path / "run"
     graph = gains(gain_fmu, ("a.y", "b.u"))
-    proc = script(
-        "vafts-sim",
-        *SHORT,
-        "engine=master",
-        graph_dir(tmp_path, graph),
-        "graph=mine",
-        f"hydra.run.dir={run}",
-        cwd=tmp_path,
-    )
+    proc, run = run_graph(tmp_path, graph)
     clean(proc, 0)
     assert result(proc).startswith("[ok] graph=mine engine=master: 100 steps") and "T_max" not in result(proc)
     s = summary(run)
@@ -476,17 +452,8 @@ def test_engine_the_last_instant_is_logged(tmp_path, engine):
 
 @pytest.mark.slow
 def test_engine_integer_and_boolean_outputs_are_logged_or_named(tmp_path, discrete_fmu):
-    run = tmp_path / "run"
     graph = {"components": {"a": {"kind": "fmu", "path": str(discrete_fmu)}}, "open_inputs": {"a.u": 0.0}}
-    proc = script(
-        "vafts-sim",
-        *SHORT,
-        "engine=master",
-        graph_dir(tmp_path, graph),
-        "graph=mine",
-        f"hydra.run.dir={run}",
-        cwd=tmp_path,
-    )
+    proc, run = run_graph(tmp_path, graph)
     clean(proc, 0)
     fields = set(finished_log(run)["/signals/a"])
     assert {"steps", "failed"} <= fields or all(name in proc.stderr for name in ("steps", "failed"))
@@ -495,16 +462,7 @@ def test_engine_integer_and_boolean_outputs_are_logged_or_named(tmp_path, discre
 @pytest.mark.slow
 def test_engine_feedthrough_is_checked_per_signal(tmp_path, gain_fmu):
     """a.u[1] -> a.y[1] -> b.u[1] -> b.y[1] -> a.u[2] -> a.y[2]: a cycle of components, none of signals."""
-    run = tmp_path / "run"
     graph = gains(gain_fmu, ("a.y[1]", "b.u[1]"), ("b.y[1]", "a.u[2]"))
-    proc = script(
-        "vafts-sim",
-        *SHORT,
-        "engine=master",
-        graph_dir(tmp_path, graph),
-        "graph=mine",
-        f"hydra.run.dir={run}",
-        cwd=tmp_path,
-    )
+    proc, run = run_graph(tmp_path, graph)
     clean(proc, 0)
     assert summary(run)["status"] == "ok"

@@ -18,9 +18,9 @@ from pathlib import Path
 
 import pytest
 import yaml
+from cli_support import BIN, script
 from conftest import build_gain_fmu
 from test_bad_input import (
-    BIN,
     NATIVE_GRAPH,
     PARALLEL,
     SHORT,
@@ -31,7 +31,7 @@ from test_bad_input import (
     logged,
     one_line,
     result,
-    script,
+    run_graph,
     started,
     summary,
     wait_for,
@@ -130,9 +130,7 @@ def test_an_unwired_graph_stops_before_it_starts_naming_the_inputs(tmp_path, arg
 def test_an_open_input_holds_its_declared_start_value(tmp_path, gain_fmu):
     """a.u declared open at 2, b.u = a.y: b.y = k_b k_a 2 = 0.5 (k = 0.5 each, tests/test_bad_input.gains)."""
     graph = gains(gain_fmu, ("a.y", "b.u")) | {"open_inputs": {"a.u": 2.0}}
-    run = tmp_path / "run"
-    proc = script("vafts-sim", "engine=master", graph_dir(tmp_path, graph), "graph=mine", *SHORT,
-                  f"hydra.run.dir={run}", cwd=tmp_path)  # fmt: skip
+    proc, run = run_graph(tmp_path, graph)
     clean(proc, 0)
     b = finished_log(run)["/signals/b"]
     assert (b[["y[1]", "y[2]", "y[3]"]] == 0.5).all().all()
@@ -140,7 +138,7 @@ def test_an_open_input_holds_its_declared_start_value(tmp_path, gain_fmu):
 
 def test_an_open_input_that_a_connection_drives_is_refused(tmp_path, gain_fmu):
     graph = gains(gain_fmu, ("a.y", "b.u")) | {"open_inputs": {"a.u": 0.0, "b.u[2]": 1.0}}
-    proc = script("vafts-sim", "engine=master", graph_dir(tmp_path, graph), "graph=mine", *SHORT, cwd=tmp_path)
+    proc, _ = run_graph(tmp_path, graph)
     clean(proc, EXIT_CODES["error"])
     assert "graph.open_inputs declares b.u[2] open, but a.y drives it (remove it there)" in one_line(proc)
 

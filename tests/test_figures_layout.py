@@ -3,13 +3,12 @@ multirun of the paper's runs gets the paper's figures (vafts-report as a user ru
 
 from __future__ import annotations
 
-import subprocess
-import sys
 from pathlib import Path
 
 import matplotlib.pyplot as plt
 import numpy as np
 import pytest
+from cli_support import script
 from master_support import cli
 from matplotlib.figure import Figure
 from matplotlib.transforms import Bbox
@@ -73,8 +72,7 @@ def test_vafts_report_on_the_readmes_multirun_makes_the_paper_figures(tmp_path):
     args = ("-m", "controller=aftsmc,smc", "scenario=paper_q050,paper_q055,paper_q065", "sim.duration=0.2")
     proc = cli(*args, f"hydra.sweep.dir={sweep}", cwd=tmp_path, timeout=300)
     assert proc.returncode == 0, proc.stderr
-    cmd = [sys.executable, "-m", "vafts_cosim.analysis.report", str(sweep), "--out", str(tmp_path / "report")]
-    done = subprocess.run(cmd, cwd=tmp_path, capture_output=True, text=True, timeout=300)
+    done = script("vafts-report", str(sweep), "--out", str(tmp_path / "report"), cwd=tmp_path)
     assert done.returncode == 0, done.stderr
     report = (tmp_path / "report" / "REPORT.md").read_text()
     simulated = [(label, kind, law, q3) for label, kind, law, q3, emulated in PAPER_FIGURES if not emulated]

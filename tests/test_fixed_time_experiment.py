@@ -6,13 +6,12 @@ import dataclasses
 import io
 import json
 import re
-import subprocess
-import sys
 from pathlib import Path
 
 import numpy as np
 import pandas as pd
 import pytest
+from cli_support import script
 from omegaconf import open_dict
 
 from vafts_cosim import console
@@ -239,9 +238,7 @@ def test_the_worst_case_search_asks_batches_of_lanes_and_keeps_every_trial(tmp_p
     ]
     args = ["experiment=worst_case", "experiment.search.trials=5", "experiment.search.batch=2", *narrow]
     args += ["log.reproducible=true", "hydra.output_subdir=null", f"hydra.run.dir={run}"]
-    proc = subprocess.run(
-        [sys.executable, "-m", "vafts_cosim", *args], cwd=tmp_path, capture_output=True, text=True, timeout=300
-    )
+    proc = script("vafts-sim", *args, cwd=tmp_path)
     assert proc.returncode == 0, proc.stderr
     table = pd.read_csv(run / TABLE)
     assert len(table) == 5 and (table["class"] == "settled").all() and table["index"].tolist() == list(range(5))
@@ -255,13 +252,7 @@ def test_the_worst_case_search_asks_batches_of_lanes_and_keeps_every_trial(tmp_p
 
 @pytest.mark.slow
 def test_a_bad_experiment_value_is_one_line_at_start(tmp_path):
-    proc = subprocess.run(
-        [sys.executable, "-m", "vafts_cosim", "experiment=fixed_time", "experiment.after_t_max=0.5"],
-        cwd=tmp_path,
-        capture_output=True,
-        text=True,
-        timeout=120,
-    )
+    proc = script("vafts-sim", "experiment=fixed_time", "experiment.after_t_max=0.5", cwd=tmp_path)
     assert proc.returncode == 1 and proc.stderr.strip().splitlines() == [
         "vafts-sim: experiment.after_t_max = 0.5: must be in [1, inf) (D29: a settling after T_max must be seen)"
     ]

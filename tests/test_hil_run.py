@@ -30,6 +30,7 @@ from typing import Any
 import numpy as np
 import pandas as pd
 import pytest
+from cli_support import script
 from hil_support import EmulatorProcess, config, wait_until
 
 from vafts_cosim.engines.compiled import CompiledLoop
@@ -130,8 +131,7 @@ def test_a_run_that_misses_its_deadlines_ends_degraded_with_exit_code_3(tmp_path
     assert link["deadline_misses"] >= 990 and link["miss_fraction"] > link["max_miss_fraction"] == 1e-3
     assert "missed their deadline" in summary["message"] and f"{link['missed_steps']} of 1000" in summary["message"]
     # vafts-report analyses the degraded run (its records are whole) and draws its link timing
-    report = [sys.executable, "-m", "vafts_cosim.analysis.report", "run", "--out", "report"]
-    done = subprocess.run(report, cwd=tmp_path, capture_output=True, text=True, timeout=300)
+    done = script("vafts-report", "run", "--out", "report", cwd=tmp_path)
     assert done.returncode == 0, done.stderr
     text = (tmp_path / "report" / "REPORT.md").read_text()
     section = text.split("## Hardware link", 1)[1].split("\n## ", 1)[0]

@@ -9,13 +9,12 @@ from __future__ import annotations
 
 import itertools
 import math
-import subprocess
-import sys
 import xml.etree.ElementTree as ET
 from pathlib import Path
 
 import numpy as np
 import pytest
+from cli_support import script
 from mcap.reader import make_reader
 from mcap_ros2.decoder import DecoderFactory
 from rosbags.highlevel import AnyReader
@@ -41,8 +40,7 @@ def logs(tmp_path_factory: pytest.TempPathFactory) -> dict[str, Path]:
     out = {}
     for encoding in ("ros2", "json"):
         args = ["scenario=collision", "outer_loop=vac", "sim.duration=0.7", f"log.encoding={encoding}"]
-        cmd = [sys.executable, "-m", "vafts_cosim", *args, f"hydra.run.dir={tmp / encoding}"]
-        proc = subprocess.run(cmd, cwd=tmp, capture_output=True, text=True, timeout=300)
+        proc = script("vafts-sim", *args, f"hydra.run.dir={tmp / encoding}", cwd=tmp)
         assert proc.returncode == 0, proc.stderr
         out[encoding] = tmp / encoding / "run.mcap"
     return out

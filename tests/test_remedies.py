@@ -3,13 +3,12 @@ each term as its textbook form, and the paper loop bounded where the paper's law
 
 from __future__ import annotations
 
-import subprocess
-import sys
 from pathlib import Path
 
 import casadi as ca
 import numpy as np
 import pytest
+from cli_support import script
 
 from vafts_cosim.blocks import block
 from vafts_cosim.config.compose import load_config
@@ -94,13 +93,7 @@ def test_a_remedy_on_the_controller_fmu_is_refused_in_one_line():
 
 @pytest.mark.slow
 def test_a_remedy_value_out_of_range_is_refused_at_start(tmp_path):
-    out = subprocess.run(
-        [str(Path(sys.executable).parent / "vafts-sim"), "remedy=sigma", "controller.remedy.sigma=-1"],
-        cwd=tmp_path,
-        capture_output=True,
-        text=True,
-        timeout=120,
-    )
+    out = script("vafts-sim", "remedy=sigma", "controller.remedy.sigma=-1", cwd=tmp_path)
     assert out.returncode != 0
     assert "controller.remedy.sigma" in out.stderr and "Traceback" not in out.stderr
 

@@ -5,13 +5,12 @@ from __future__ import annotations
 
 import json
 import re
-import subprocess
-import sys
 from pathlib import Path
 
 import pandas as pd
 import pytest
 import yaml
+from cli_support import script
 from mcap.reader import make_reader
 
 from vafts_cosim.analysis.metrics import analyse
@@ -23,8 +22,6 @@ from vafts_cosim.experiments.sweep import lane_overrides, parse_axis, record_pos
 from vafts_cosim.results import LANES_DIR, SWEEP_TABLE
 from vafts_cosim.run import run_experiment
 from vafts_cosim.rundir import holding
-
-BIN = Path(sys.executable).parent
 
 
 def test_an_axis_is_a_grid_or_an_interval_in_hydras_syntax():
@@ -61,24 +58,19 @@ def test_a_sweep_without_axes_or_with_a_key_twice_is_one_line():
 @pytest.mark.slow
 def test_vafts_sim_runs_a_sweep_and_refuses_a_structural_key(tmp_path):
     run = tmp_path / "run"
-    args = [sys.executable, "-m", "vafts_cosim", "experiment=sweep", "sim.duration=0.05", "experiment.after=0.02"]
-    ok = subprocess.run(
-        [*args, 'experiment.axes=["controller.aftsmc.kp=8,12","sim.step=2e-5,1e-5"]', f"hydra.run.dir={run}"],
-        cwd=tmp_path,
-        capture_output=True,
-        text=True,
-        timeout=300,
-    )
+    args = ["experiment=sweep", "sim.duration=0.05", "experiment.after=0.02"]
+    axes = 'experiment.axes=["controller.aftsmc.kp=8,12","sim.step=2e-5,1e-5"]'
+    ok = script("vafts-sim", *args, axes, f"hydra.run.dir={run}", cwd=tmp_path)
     assert ok.returncode == 0, ok.stderr
     table = pd.read_csv(run / SWEEP_TABLE)
     assert len(table) == 4 and (table["status"] == "ok").all() and table["steps"].tolist() == [2500, 5000, 2500, 5000]
     assert json.loads((run / "summary.json").read_text())["statuses"] == {"ok": 4}
-    bad = subprocess.run(
-        [*args, 'experiment.axes=["controller.law=smc,aftsmc"]', f"hydra.run.dir={tmp_path / 'bad'}"],
+    bad = script(
+        "vafts-sim",
+        *args,
+        'experiment.axes=["controller.law=smc,aftsmc"]',
+        f"hydra.run.dir={tmp_path / 'bad'}",
         cwd=tmp_path,
-        capture_output=True,
-        text=True,
-        timeout=300,
     )
     lines = bad.stderr.strip().splitlines()
     assert bad.returncode != 0 and len(lines) == 1 and "'controller.law' is not a lane key" in lines[0]
@@ -114,15 +106,21 @@ ROBOT_AXES = 'experiment.axes=["plant.friction.scale=0,2","controller.model.mism
 @pytest.mark.slow
 def test_a_recorded_lane_is_the_single_native_run_message_for_message_and_vafts_report_reads_it(tmp_path):
     sweep, single = tmp_path / "sweep", tmp_path / "single"
-    sim = [str(BIN / "vafts-sim"), *ROBOT]
-    args = [*sim, "experiment=sweep", ROBOT_AXES, "experiment.record=[0,3]", f"hydra.run.dir={sweep}"]
-    ran = subprocess.run(args, cwd=tmp_path, capture_output=True, text=True, timeout=300)
+    ran = script(
+        "vafts-sim",
+        *ROBOT,
+        "experiment=sweep",
+        ROBOT_AXES,
+        "experiment.record=[0,3]",
+        f"hydra.run.dir={sweep}",
+        cwd=tmp_path,
+    )
     assert ran.returncode == 0, ran.stderr
     assert "4 lanes" in ran.stdout and "2 recorded (scalar)" in ran.stdout
     # lane 3 (friction 2, mismatch 0.1) against engine=native with the same overrides (the width is auto: lanes of
     # a vector where the CPU has one, the recorded ones scalar)
-    one = [*sim, "engine=native", "plant.friction.scale=2", "controller.model.mismatch.size=0.1"]
-    assert subprocess.run([*one, f"hydra.run.dir={single}"], cwd=tmp_path, capture_output=True).returncode == 0
+    one = [*ROBOT, "engine=native", "plant.friction.scale=2", "controller.model.mismatch.size=0.1"]
+    assert script("vafts-sim", *one, f"hydra.run.dir={single}", cwd=tmp_path).returncode == 0
     lane = sweep / LANES_DIR / "3"
     assert sorted(p.name for p in (sweep / LANES_DIR).iterdir()) == ["0", "3"]
     assert messages(lane / "run.mcap") == messages(single / "run.mcap") and len(messages(single / "run.mcap")) > 100
@@ -137,13 +135,7 @@ def test_a_recorded_lane_is_the_single_native_run_message_for_message_and_vafts_
     assert load_run(lane).config_sha256 == load_run(single).config_sha256  # the same config: counted once
     # vafts-report on the sweep: its recorded lanes are the sensitivity table's rows, the others one skipped line
     out = tmp_path / "rep"
-    rep = subprocess.run(
-        [str(BIN / "vafts-report"), str(sweep), "--out", str(out)],
-        cwd=tmp_path,
-        capture_output=True,
-        text=True,
-        timeout=300,
-    )
+    rep = script("vafts-report", str(sweep), "--out", str(out), cwd=tmp_path)
     assert rep.returncode == 0, rep.stderr
     assert "not recorded (2 of 4 lanes ended ok without a log" in rep.stdout + rep.stderr
     rows = pd.read_csv(out / "real_robot_sensitivity.csv")
@@ -157,10 +149,8 @@ def test_a_recorded_lane_is_the_single_native_run_message_for_message_and_vafts_
 
 @pytest.mark.slow
 def test_a_lane_position_out_of_the_sweep_is_one_line(tmp_path):
-    args = [str(BIN / "vafts-sim"), *ROBOT, "experiment=sweep", ROBOT_AXES, "experiment.record=[1,4]"]
-    bad = subprocess.run(
-        [*args, f"hydra.run.dir={tmp_path / 'bad'}"], cwd=tmp_path, capture_output=True, text=True, timeout=300
-    )
+    args = [*ROBOT, "experiment=sweep", ROBOT_AXES, "experiment.record=[1,4]"]
+    bad = script("vafts-sim", *args, f"hydra.run.dir={tmp_path / 'bad'}", cwd=tmp_path)
     lines = bad.stderr.strip().splitlines()
     assert bad.returncode != 0 and len(lines) == 1, bad.stderr
     assert "experiment.record: 4 is not a lane position of this sweep (0 to 3, or all)" in lines[0]
@@ -170,19 +160,13 @@ def test_a_lane_position_out_of_the_sweep_is_one_line(tmp_path):
 @pytest.mark.slow
 def test_vafts_report_on_an_ensemble_sweep_of_the_wall_gives_the_robustness_cases(tmp_path):
     sweep, out = tmp_path / "wall", tmp_path / "rep"
-    sim = [str(BIN / "vafts-sim"), "-m", "scenario=collision", "sim.duration=1.0", "log.every=50"]
+    sim = ["-m", "scenario=collision", "sim.duration=1.0", "log.every=50"]
     sim += ["outer_loop=vac,fixed_admittance", "experiment=sweep", "experiment.record=all"]
     sim += ['experiment.axes=["scenario.contact.stiffness=1800.0,2200.0"]', f"hydra.sweep.dir={sweep}"]
-    ran = subprocess.run(sim, cwd=tmp_path, capture_output=True, text=True, timeout=600)
+    ran = script("vafts-sim", *sim, cwd=tmp_path, timeout=600)
     assert ran.returncode == 0, ran.stderr
     assert "sweep done, 2 runs: 2 ok" in ran.stdout + ran.stderr  # the jobs, not their recorded lanes
-    rep = subprocess.run(
-        [str(BIN / "vafts-report"), str(sweep), "--out", str(out)],
-        cwd=tmp_path,
-        capture_output=True,
-        text=True,
-        timeout=300,
-    )
+    rep = script("vafts-report", str(sweep), "--out", str(out), cwd=tmp_path)
     assert rep.returncode == 0, rep.stderr
     report = (out / "REPORT.md").read_text()
     cases = report[report.index("### Robustness cases") :].split("\n## ")[0]

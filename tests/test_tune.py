@@ -7,13 +7,13 @@ import json
 import re
 import signal
 import subprocess
-import sys
 from pathlib import Path
 
 import numpy as np
 import pandas as pd
 import pytest
 import yaml
+from cli_support import BIN, script
 
 from vafts_cosim.config.compose import CONF_DIR, load_config
 from vafts_cosim.engines.ensemble import MetricSpec, Options, run_lanes
@@ -23,7 +23,7 @@ from vafts_cosim.experiments.tune import TABLE, TRIALS, CaseScore, check_tune, o
 from vafts_cosim.graph.names import elements
 
 ROOT = Path(__file__).resolve().parents[1]
-VAFTS_SIM = str(Path(sys.executable).parent / "vafts-sim")
+VAFTS_SIM = str(BIN / "vafts-sim")
 SCALAR = Options(width="1", workers=1)
 
 
@@ -118,14 +118,9 @@ def test_the_committed_remedy_is_the_one_the_search_proposed():
 def test_vafts_sim_tunes_checks_held_out_seeds_and_refuses_a_bad_key(tmp_path):
     run, report = tmp_path / "run", tmp_path / "report"
     tiny = ["experiment.search.trials=2", "experiment.search.batch=2", "experiment.tune.duration=6"]
-    args = [VAFTS_SIM, "experiment=tune", "controller=smc", *tiny, "experiment.tune.check_duration=6.5"]
-    out = subprocess.run(
-        [*args, f"experiment.tune.report={report}", "log.reproducible=true", f"hydra.run.dir={run}"],
-        cwd=tmp_path,
-        capture_output=True,
-        text=True,
-        timeout=600,
-    )
+    args = ["experiment=tune", "controller=smc", *tiny, "experiment.tune.check_duration=6.5"]
+    reproducible = [f"experiment.tune.report={report}", "log.reproducible=true", f"hydra.run.dir={run}"]
+    out = script("vafts-sim", *args, *reproducible, cwd=tmp_path, timeout=600)
     assert out.returncode == 0, out.stderr
     assert "[ok] tune smc: 2 trials x 6 cases" in out.stdout and " s (budget: 15 min per law)" in out.stdout
     table = (run / TABLE).read_text()
@@ -137,13 +132,7 @@ def test_vafts_sim_tunes_checks_held_out_seeds_and_refuses_a_bad_key(tmp_path):
     assert trials["trial"].tolist() == [0, 1] and trials["objective"].min() == pytest.approx(summary["best_value"])
     # reproducible records: no wall-clock field, no path of this checkout
     assert summary["status"] == "ok" and "wall_time_s" not in summary and str(ROOT) not in json.dumps(summary)
-    bad = subprocess.run(
-        [*args, "experiment.tune.seeds=[]", f"hydra.run.dir={tmp_path / 'bad'}"],
-        cwd=tmp_path,
-        capture_output=True,
-        text=True,
-        timeout=300,
-    )
+    bad = script("vafts-sim", *args, "experiment.tune.seeds=[]", f"hydra.run.dir={tmp_path / 'bad'}", cwd=tmp_path)
     lines = bad.stderr.strip().splitlines()
     assert bad.returncode != 0 and len(lines) == 1 and "experiment.tune.seeds is empty" in lines[0], bad.stderr
 
