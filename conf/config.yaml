@@ -40,6 +40,9 @@ sim:
   on_discard: stop
   # retry: at most this many halvings of the step, then the run ends diverged
   max_halvings: 4
+  # elementary functions of compiled C: libm (libmvec in SIMD lanes) or sleef (SLEEF's deterministic finz
+  # functions: SIMD lanes give scalar lanes' and engine=native's numbers bit for bit, docs/ensemble.md)
+  math: libm
   # run the simulation in a supervised child process, so that a crash of native code (an FMU, the compiled core)
   # ends this run as `crashed` with its summary, not the process that launched it (docs/master.md)
   isolate: true

@@ -22,6 +22,7 @@ from omegaconf import MISSING
 from vafts_cosim.blocks import BLOCK_FACTORIES
 from vafts_cosim.blocks.spec import MAX_SUBSTEPS
 from vafts_cosim.clock import TICK
+from vafts_cosim.codegen.mathlib import MATHS
 from vafts_cosim.controllers.admittance import OUTER_LOOPS
 from vafts_cosim.controllers.controller import ADAPTATIONS, CTRL_PARAMS, INNER_LAWS
 from vafts_cosim.controllers.robust import REMEDIES
@@ -41,6 +42,8 @@ EngineName = Enum("EngineName", {"native": "native", "master": "master"})
 Ordering = Enum("Ordering", {"gauss_seidel": "gauss_seidel", "jacobi": "jacobi"})
 EnsembleBackend = Enum("EnsembleBackend", {"local": "local", "ray": "ray"})
 OnDiscard = Enum("OnDiscard", {"stop": "stop", "retry": "retry"})
+#: the elementary functions of compiled C (vafts_cosim.codegen.mathlib)
+MathLib = Enum("MathLib", {k: k for k in MATHS})
 #: samplers of the fixed-time experiment (vafts_cosim.experiments.fixed_time.sampler)
 #: sampler kinds of experiment.sampler: independent uniform draws, a scrambled Sobol sequence, a Latin hypercube
 KINDS = ("uniform", "sobol", "lhs")
@@ -273,6 +276,9 @@ class SimConfig:
     max_halvings: int = num("[1, 30]", why="sim.on_discard=retry: halvings of the step before the run stops")
     # run the simulation in a supervised child process: a crash of native code ends the run as `crashed`
     isolate: bool = MISSING
+    # sin, cos, exp, log, tanh, pow, atan2 of compiled C: libm (libmvec in SIMD lanes) or SLEEF's finz, the same
+    # bits at every lane width (docs/ensemble.md, "SIMD agreement")
+    math: MathLib = MISSING
 
 
 @dataclass

@@ -39,6 +39,7 @@ from omegaconf.errors import ValidationError
 
 from vafts_cosim.blocks.spec import substep_count
 from vafts_cosim.codegen import c_double_p, compile_c
+from vafts_cosim.codegen.mathlib import check_math, math_of, with_math
 from vafts_cosim.engines import simd
 from vafts_cosim.engines.fused import Composition, block_values, check_failure, compose, initial_failure, initial_vector
 from vafts_cosim.engines.python import RecordSink
@@ -541,21 +542,28 @@ def _folded(structure: Structure, p: np.ndarray) -> list[tuple[tuple[int, float]
 
 
 def build_kernels(
-    structure: Structure, folded: list[tuple[tuple[int, float], ...]], spec: MetricSpec, width: int, shared: np.ndarray
+    structure: Structure,
+    folded: list[tuple[tuple[int, float], ...]],
+    spec: MetricSpec,
+    width: int,
+    shared: np.ndarray,
+    math: str = "libm",
 ) -> Kernels:
     """Compose the graph as the fused loop does (the ``folded`` entries of :func:`_folded` constants), emit both
-    kernels at ``width``, compile (cached on disk).
+    kernels at ``width`` calling ``math``'s functions (sim.math), compile (cached on disk).
 
     At width 1 every parameter stays an input, as in the fused loop, so a lane's numbers are that loop's bit for
-    bit (folding a parameter changes the rounding: CasADi simplifies with constants). At width 4 and 8, whose
-    numbers are libmvec's anyway, the entries every lane shares (``shared``: the fused p, NaN where lanes differ)
-    are constants: a seventh fewer operations on the paper loop."""
+    bit (folding a parameter changes the rounding: CasADi simplifies with constants). At width 4 and 8 under
+    libm, whose numbers are libmvec's anyway, the entries every lane shares (``shared``: the fused p, NaN where
+    lanes differ) are constants: a seventh fewer operations on the paper loop. Under sleef no width folds: every
+    width runs the same operations on the same bits."""
     comp = compose(structure.graph, structure.schedule, float(structure.base.h[0]), folded)
     f = comp.period
-    varying = np.flatnonzero(np.isnan(shared)) if width > 1 else np.arange(f.nnz_in(3))
+    fold = width > 1 and math == "libm"
+    varying = np.flatnonzero(np.isnan(shared)) if fold else np.arange(f.nnz_in(3))
     pv = ca.SX.sym("Pv", len(varying))
-    p = ca.SX(ca.DM(np.nan_to_num(shared))) if width > 1 else pv
-    for j, i in enumerate(varying.tolist() if width > 1 else []):
+    p = ca.SX(ca.DM(np.nan_to_num(shared))) if fold else pv
+    for j, i in enumerate(varying.tolist() if fold else []):
         p[i] = pv[j]
     X, t, h = ca.SX.sym("X", f.nnz_in(0)), ca.SX.sym("t", comp.length), ca.SX.sym("h")
     period = ca.Function("lane_period", [X, t, h, pv], f(X, t, h, p), {"cse": True})
@@ -580,7 +588,8 @@ def build_kernels(
         "stop_rules.h": (simd.C_DIR / "stop_rules.h").read_text(),
         "ensemble_run.c": (simd.C_DIR / "ensemble_run.c").read_text(),
     }
-    path, _ = compile_c(sources, f"ensemble{width}", simd.WIDTH_FLAGS[width])
+    sources, math_flags = with_math(sources, math)
+    path, _ = compile_c(sources, f"ensemble{width}", (*simd.WIDTH_FLAGS[width], *math_flags))
     return Kernels(comp, account, varying, path, width, n_out, n_q, n_m)
 
 
@@ -885,6 +894,7 @@ class Shard:
 def prepare(cfg: DictConfig, lanes: pd.DataFrame, metrics: MetricSpec, options: Options) -> Plan:
     """Check the lane table against ``cfg`` and compute every lane's start (the kernels are built by each process)."""
     cfg = run_config(cfg)
+    check_math(math_of(cfg))
     check_columns(cfg, list(lanes.columns))
     missing = [str(c) for c in lanes.columns if lanes[c].isna().any()]
     if missing:
@@ -907,7 +917,7 @@ def _built(shard: Shard) -> tuple[Structure, Kernels, StopPolicy]:
     key = shard.key
     if key not in _BUILT:
         structure = Structure.of(shard.cfg)
-        kernels = build_kernels(structure, shard.folded, shard.metrics, shard.width, shard.shared)
+        kernels = build_kernels(structure, shard.folded, shard.metrics, shard.width, shard.shared, math_of(shard.cfg))
         _BUILT[key] = (structure, kernels, stop_policy(structure.graph, shard.cfg))
     return _BUILT[key]
 

@@ -25,6 +25,7 @@ import numpy as np
 
 from vafts_cosim.blocks.spec import BlockSpec, substep_count
 from vafts_cosim.codegen import BufferedFunction, c_double_p, compile_c, generate_c, work_arrays
+from vafts_cosim.codegen.mathlib import with_math
 from vafts_cosim.engines.python import RecordSink, deliver
 from vafts_cosim.errors import ConfigError
 from vafts_cosim.graph.schedule import Schedule
@@ -260,10 +261,11 @@ C_DIR = Path(__file__).resolve().parent / "c"
 class _Chunk:
     """``fused_run`` (c/fused_run.c) over the generated period function: ``periods`` periods per call, in place."""
 
-    def __init__(self, comp: Composition, h: float, periods: int, n_out: int) -> None:
+    def __init__(self, comp: Composition, h: float, periods: int, n_out: int, math: str) -> None:
         sources = generate_c([comp.period, comp.record], "fused")
         sources["fused_run.c"] = (C_DIR / "fused_run.c").read_text()
-        path, _ = compile_c(sources, "fused")
+        sources, flags = with_math(sources, math)
+        path, _ = compile_c(sources, "fused", flags)
         self.dll = ctypes.CDLL(str(path))
         self.record = ca.external(comp.record.name(), str(path))
         f = comp.period
@@ -293,14 +295,16 @@ class _Chunk:
 
 
 class FusedLoop:
-    """A composed graph compiled for ``chunk`` steps per call, on preallocated NumPy buffers."""
+    """A composed graph compiled for ``chunk`` steps per call, on preallocated NumPy buffers (``math``: sim.math)."""
 
-    def __init__(self, graph: GraphSpec, schedule: Schedule, h: float, chunk: int, policy: StopPolicy) -> None:
+    def __init__(
+        self, graph: GraphSpec, schedule: Schedule, h: float, chunk: int, policy: StopPolicy, math: str = "libm"
+    ) -> None:
         self.graph, self.h, self.policy = graph, h, policy
         comp = compose(graph, schedule, h)
         self.comp = comp
         self.periods = max(1, chunk // comp.length)
-        self._chunk = _Chunk(comp, h, self.periods, schedule.n_out)
+        self._chunk = _Chunk(comp, h, self.periods, schedule.n_out, math)
         self._rec = BufferedFunction(self._chunk.record)
         self._rec.args[2][:] = h
         self._rec.args[3][:] = comp.p

@@ -15,6 +15,7 @@ from typing import Protocol
 import numpy as np
 from omegaconf import DictConfig, open_dict
 
+from vafts_cosim.codegen.mathlib import math_of
 from vafts_cosim.components.instances import instantiate
 from vafts_cosim.engines.compiled import CompiledLoop, c_entry_points
 from vafts_cosim.engines.python import PythonLoop, RecordSink, Rollback
@@ -61,6 +62,21 @@ def stop_policy(graph: GraphSpec, cfg: DictConfig) -> StopPolicy:
     return StopPolicy.of(graph.signals, declared, graph.roles(), cfg)
 
 
+def refuse_math(graph: GraphSpec, math: str) -> None:
+    """engine=master runs libm only: its FMUs' binaries call the platform's libm, and its native blocks' C follows
+    the master's (one math per run)."""
+    if math == "libm":
+        return
+    fmus = [b.name for b in graph.blocks if b.kind == "fmu"]
+    where = "engine=native and the ensemble (graphs of native blocks)"
+    if fmus:
+        raise ConfigError(
+            f"sim.math={math}: the FMU components {', '.join(fmus)} call the platform's libm (their binaries) and "
+            f"cannot honour it; it runs on {where}: use sim.math=libm with FMUs"
+        )
+    raise ConfigError(f"sim.math={math} runs on {where}, not on engine=master: use engine=native or sim.math=libm")
+
+
 def make_engine(cfg: DictConfig) -> Engine:
     """The engine of ``cfg`` over ``cfg.graph``, built and checked (components built, not yet running)."""
     if int(cfg.log.every) < 1:
@@ -72,7 +88,9 @@ def make_engine(cfg: DictConfig) -> Engine:
     if cfg.engine.name.name == "native":
         from vafts_cosim.engines.fused import FusedLoop
 
-        return Engine(graph, schedule, FusedLoop(graph, schedule, h, int(cfg.engine.chunk), policy), "fused")
+        loop = FusedLoop(graph, schedule, h, int(cfg.engine.chunk), policy, math_of(cfg))
+        return Engine(graph, schedule, loop, "fused")
+    refuse_math(graph, math_of(cfg))
     rollback = None
     if cfg.sim.on_discard.name == "retry":
         Rollback.refusal(graph, schedule)

@@ -18,6 +18,7 @@ from pathlib import Path
 
 import casadi as ca
 
+from vafts_cosim.codegen.mathlib import cpu_flags
 from vafts_cosim.errors import ConfigError
 
 C_DIR = Path(__file__).resolve().parent / "c"
@@ -113,18 +114,6 @@ def kernel(f: ca.Function, name: str) -> str:
     unused = [f"  (void)i{i};" for i in range(f.n_in()) if f.nnz_in(i) == 0]
     body = "\n".join(unused + lines)
     return f"static inline void {name}({', '.join(args)}) {{\n{body}\n}}\n"
-
-
-def cpu_flags() -> frozenset[str]:
-    """The CPU's feature flags (``/proc/cpuinfo``; empty where there is none)."""
-    try:
-        text = Path("/proc/cpuinfo").read_text()
-    except OSError:
-        return frozenset()
-    for line in text.splitlines():
-        if line.startswith("flags"):
-            return frozenset(line.partition(":")[2].split())
-    return frozenset()
 
 
 def libmvec_available() -> bool:

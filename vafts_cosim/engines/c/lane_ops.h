@@ -5,11 +5,18 @@
  * numbers bit for bit. LANES = 4 (AVX2) or 8 (AVX-512): V is a GCC vector type; comparisons give -1/0
  * masks, turned into 0/1 doubles by a bit AND with 1.0; selects are bit masks (x*c would turn inf*0 into
  * NaN in a frozen lane); fmax and fmin ignore a NaN argument as C99's do; sin, cos, exp, log, pow, tanh and
- * atan2 are glibc's libmvec variants (_ZGVeN8v_sin, ...: the x86-64 vector function ABI). */
+ * atan2 are glibc's libmvec variants (_ZGVeN8v_sin, ...: the x86-64 vector function ABI).
+ *
+ * VAFTS_SLEEF = 1 (sim.math=sleef, vafts_cosim/codegen/mathlib.py): those seven are SLEEF's deterministic
+ * finz functions at every width (the scalar ones through codegen/c/sleef_libm.h, as in engine=native's C),
+ * which give the same bits in every lane width: a lane's numbers no longer depend on W. */
 #ifndef VAFTS_LANE_OPS_H
 #define VAFTS_LANE_OPS_H
 
 #include <math.h>
+#if VAFTS_SLEEF
+#include "sleef_libm.h"
+#endif
 
 #if LANES == 1
 
@@ -45,16 +52,27 @@ typedef long M __attribute__((vector_size(8 * LANES)));
 
 #if LANES == 8
 #define C(x) ((V){(x), (x), (x), (x), (x), (x), (x), (x)})
+#if VAFTS_SLEEF
+#define MVEC(f) Sleef_finz_##f##d8_u10avx512f
+#define MVEC2(f) Sleef_finz_##f##d8_u10avx512f
+#else
 #define MVEC(f) _ZGVeN8v_##f
 #define MVEC2(f) _ZGVeN8vv_##f
+#endif
 #elif LANES == 4
 #define C(x) ((V){(x), (x), (x), (x)})
+#if VAFTS_SLEEF
+#define MVEC(f) Sleef_finz_##f##d4_u10avx2
+#define MVEC2(f) Sleef_finz_##f##d4_u10avx2
+#else
 #define MVEC(f) _ZGVdN4v_##f
 #define MVEC2(f) _ZGVdN4vv_##f
+#endif
 #else
 #error "LANES must be 1, 4 or 8"
 #endif
 
+#if !VAFTS_SLEEF /* SLEEF's are declared by sleef.h (through sleef_libm.h) */
 V MVEC(sin)(V);
 V MVEC(cos)(V);
 V MVEC(exp)(V);
@@ -62,6 +80,7 @@ V MVEC(log)(V);
 V MVEC(tanh)(V);
 V MVEC2(pow)(V, V);
 V MVEC2(atan2)(V, V);
+#endif
 
 static inline V SEL(M m, V a, V b) { return (V)((m & (M)a) | (~m & (M)b)); }
 static inline V B01(M m) { return (V)(m & (M)C(1.0)); }
