@@ -75,7 +75,8 @@ def with_math(sources: dict[str, str], math: str) -> tuple[dict[str, str], tuple
     if math == "libm":
         return sources, ()
     out = {k: f'#include "{SLEEF_LIBM.name}"\n{v}' if k.endswith(".c") else v for k, v in sources.items()}
-    return {**out, SLEEF_LIBM.name: SLEEF_LIBM.read_text()}, ("-DVAFTS_SLEEF=1", "-Werror=implicit-function-declaration", *sleef_flags())
+    flags = ("-DVAFTS_SLEEF=1", "-Werror=implicit-function-declaration", *sleef_flags())
+    return {**out, SLEEF_LIBM.name: SLEEF_LIBM.read_text()}, flags
 
 
 def math_of(cfg: Any) -> str:
