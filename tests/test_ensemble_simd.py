@@ -1,12 +1,16 @@
 """SIMD lanes against scalar lanes on 10^3 sampled states of the paper loop and the real-robot loop (slow).
 
-Beside the issue's bound, the same comparison between two runs of the same lanes whose starts differ by one
-ulp: how much the metrics of these loops move on their own under a last-bit change (docs/ensemble.md).
+Under ``sim.math=sleef`` (SLEEF's finz functions at every width) the issue's bound holds, with a worst
+difference of exactly 0. Beside it, the same comparison between two runs of the same lanes whose starts
+differ by one ulp: how much the metrics of these loops move on their own under a last-bit change, which is
+why libm's few-ulp differences between libmvec and scalar libm cannot meet it (docs/ensemble.md; the libm
+mode's measured difference is printed by benchmarks/bench_ensemble.py).
 """
 
 from __future__ import annotations
 
 import dataclasses
+import functools
 
 import numpy as np
 import pandas as pd
@@ -27,10 +31,18 @@ BOUND = 1e-9
 GRAPHS = ("paper_native", "robot")
 
 
-def classified(graph: str, width: int, nudge: bool = False) -> pd.DataFrame:
-    """The fixed-time rows of 10^3 sampled states at ``width`` lanes (``nudge``: every start one ulp up)."""
+@functools.cache
+def classified(graph: str, width: int, nudge: bool = False, math: str = "libm") -> pd.DataFrame:
+    """The fixed-time rows of 10^3 sampled states at ``width`` lanes (``nudge``: every start one ulp up) under
+    ``sim.math=math``."""
     cfg = load_config(
-        ["experiment=fixed_time", f"graph={graph}", "experiment.samples=1000", "experiment.convergence=0"]
+        [
+            "experiment=fixed_time",
+            f"graph={graph}",
+            "experiment.samples=1000",
+            "experiment.convergence=0",
+            f"sim.math={math}",
+        ]
     )
     plan = make_plan(cfg, 0.5)
     plan = dataclasses.replace(plan, horizon=HORIZON, options=Options(width=str(width), slots=256, periods=2000))
@@ -71,21 +83,16 @@ def widest() -> int:
     return width
 
 
-#: what this test measured on the project's EPYC (docs/ensemble.md): the issue's bounds are not met on either loop
-MISSES = {
-    "paper_native": "classes identical, settling within a step, but max |e| after T_max differs by 3.2e-9 relative",
-    "robot": "5 of 1000 classes differ: states at the edge of M(q) > 0, model_invalid at 2.5e-6 s in scalar lanes",
-}
-
-
 @pytest.mark.slow
-@pytest.mark.parametrize(
-    "graph", [pytest.param(g, marks=pytest.mark.xfail(reason=MISSES[g], strict=True)) for g in GRAPHS]
-)
-def test_simd_lanes_classify_every_state_as_scalar_lanes_do(graph):
-    width = widest()
-    worst = differences(classified(graph, 1), classified(graph, width))
-    print(f"\n{graph}, {width} lanes against scalar, 1000 states: worst difference {worst}")
+@pytest.mark.parametrize("width", [8, 4])
+@pytest.mark.parametrize("graph", GRAPHS)
+def test_under_sleef_simd_lanes_classify_every_state_as_scalar_lanes_do(graph, width):
+    """The issue's agreement, met by bit-identical elementary functions (sim.math=sleef): classes sample for sample,
+    settling within a step, every other metric within 1e-9 relative (measured: 0 everywhere)."""
+    if width not in simd.usable_widths():
+        pytest.skip(f"this CPU does not run {simd.width_label(width)}")
+    worst = differences(classified(graph, 1, math="sleef"), classified(graph, width, math="sleef"))
+    print(f"\n{graph}, sim.math=sleef, {width} lanes against scalar, 1000 states: worst difference {worst}")
     assert within_bound(worst), worst
 
 
@@ -93,7 +100,7 @@ def test_simd_lanes_classify_every_state_as_scalar_lanes_do(graph):
 @pytest.mark.parametrize("graph", GRAPHS)
 def test_a_one_ulp_change_of_the_starts_alone_breaks_the_bound(graph):
     """The bound above is finer than these loops' own conditioning: the same lanes from starts one ulp apart
-    already differ by more, so only bit-identical arithmetic (width 1, libm) can meet it."""
+    already differ by more, so only bit-identical arithmetic (one math at every width: sim.math=sleef) can meet it."""
     width = widest()
     worst = differences(classified(graph, width), classified(graph, width, nudge=True))
     print(f"\n{graph}, {width} lanes, 1000 starts against the same starts one ulp up: {worst}")
