@@ -3,7 +3,9 @@
 In one run: N lanes (sampled initial states of the fixed-time box) of the paper loop for S steps of 2e-5 s
 in one process (``ensemble.workers=1``, one core) at every width this CPU runs (8 AVX-512, 4 AVX2, 1
 scalar), and one native run (``engine=native``, the fused loop, records every 50 steps) of the same
-loop; best of 3 each, process CPU time and wall time. The removed fixed-time batch's last figure is
+loop; best of 3 each, process CPU time and wall time; each in both ``sim.math`` modes (libm: libmvec in
+the vector lanes; sleef: SLEEF's finz functions at every width), with the worst difference between the
+widest width's and the scalar lanes' result columns in each mode. The removed fixed-time batch's last figure is
 quoted from docs/performance.md (0.51 us per sample-step per core, commit 9454be7). Optional:
 ``--fixed-time N`` times ``vafts-sim experiment=fixed_time experiment.samples=N`` from start to exit.
 
@@ -17,6 +19,7 @@ from __future__ import annotations
 import argparse
 import contextlib
 import json
+import math
 import os
 import subprocess
 import sys
@@ -28,6 +31,7 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
+from vafts_cosim.codegen.mathlib import MATHS
 from vafts_cosim.config.compose import load_config
 from vafts_cosim.engines import simd
 from vafts_cosim.engines.ensemble import MetricSpec, Options, prepare, run_lanes, run_plan
@@ -49,10 +53,10 @@ def lanes_of(n: int) -> pd.DataFrame:
     return table[(table["scenario.q0[2]"] - table["scenario.q0[1]"]).abs() < 1.0].head(n).reset_index(drop=True)
 
 
-def time_lanes(lanes: pd.DataFrame, steps: int, width: int) -> dict[str, float]:
-    """Best of 3: CPU and wall seconds per lane-step of the lanes at ``width`` in this process (the lanes' set-up,
-    their starts and kernels, timed apart: ``setup_s``)."""
-    cfg = load_config([f"sim.duration={steps * 2e-5}", "sim.torque_abort=1e4"])
+def time_lanes(lanes: pd.DataFrame, steps: int, width: int, math: str) -> tuple[dict[str, float], dict[int, dict]]:
+    """Best of 3: CPU and wall seconds per lane-step of the lanes at ``width`` under ``sim.math=math`` in this
+    process (the lanes' set-up, their starts and kernels, timed apart: ``setup_s``); and the result rows."""
+    cfg = load_config([f"sim.duration={steps * 2e-5}", "sim.torque_abort=1e4", f"sim.math={math}"])
     options = Options(width=str(width), slots=len(lanes), periods=2000, workers=1)
     w0 = time.perf_counter()
     plan = prepare(cfg, lanes, MetricSpec(), options)
@@ -65,12 +69,24 @@ def time_lanes(lanes: pd.DataFrame, steps: int, width: int) -> dict[str, float]:
         best_cpu = min(best_cpu, time.process_time() - c0)
         best_wall = min(best_wall, time.perf_counter() - w0)
     done = float(sum(r["steps"] for _, r in rows))
-    return {"cpu_us": best_cpu / done * 1e6, "wall_us": best_wall / done * 1e6, "setup_s": setup}
+    return {"cpu_us": best_cpu / done * 1e6, "wall_us": best_wall / done * 1e6, "setup_s": setup}, dict(rows)
 
 
-def time_native(steps: int) -> dict[str, float]:
-    """Best of 3: one native run's CPU and wall seconds per step, set-up cancelled by a short run."""
-    cfg = load_config(["scenario=paper_q055", "sim.step=2e-5"])
+def worst_difference(a: dict[int, dict], b: dict[int, dict]) -> dict[str, float]:
+    """Lanes whose status or step count differ, and the worst relative difference of any numeric result column."""
+    status = sum((a[i]["status"], a[i]["steps"]) != (b[i]["status"], b[i]["steps"]) for i in a)
+    worst = 0.0
+    for i in a:
+        for key, x in a[i].items():
+            if isinstance(x, float) and math.isfinite(x) and math.isfinite(b[i][key]) and x != b[i][key]:
+                worst = max(worst, abs(x - b[i][key]) / max(abs(x), 1e-300))
+    return {"status_or_steps": float(status), "relative": worst}
+
+
+def time_native(steps: int, math: str) -> dict[str, float]:
+    """Best of 3: one native run's CPU and wall seconds per step under ``sim.math=math``, set-up cancelled by a
+    short run."""
+    cfg = load_config(["scenario=paper_q055", "sim.step=2e-5", f"sim.math={math}"])
     short, step = 2000, 2e-5
     simulate(cfg, duration=short * step, every=50)
     best_cpu = best_wall = float("inf")
@@ -128,18 +144,33 @@ def main() -> None:
     args = ap.parse_args()
     load = os.getloadavg()[0]
     lanes = lanes_of(args.lanes)
-    rows = {f"ensemble, {simd.width_label(w)}": time_lanes(lanes, args.steps, w) for w in simd.usable_widths()}
-    rows["one native run (engine=native)"] = time_native(args.steps * 10)
+    rows, worst = {}, {}
+    top = max(simd.usable_widths())
+    for m in MATHS:
+        results = {}
+        for w in simd.usable_widths():
+            rows[f"ensemble, {simd.width_label(w)}, {m}"], results[w] = time_lanes(lanes, args.steps, w, m)
+        rows[f"one native run (engine=native), {m}"] = time_native(args.steps * 10, m)
+        worst[m] = worst_difference(results[1], results[top])
     print(f"paper loop at 2e-5 s: {len(lanes)} lanes x {args.steps} steps, one process; load average {load:.2f}")
-    print(f"{'what':44s} {'us/step, CPU':>14s} {'us/step, wall':>14s}")
+    print(f"{'what':50s} {'us/step, CPU':>14s} {'us/step, wall':>14s}")
     for name, r in rows.items():
         setup = f"   (set-up {r['setup_s']:.2f} s)" if "setup_s" in r else ""
-        print(f"{name:44s} {r['cpu_us']:14.3f} {r['wall_us']:14.3f}{setup}")
-    print(f"{'fixed-time batch (removed; docs/performance.md)':44s} {OLD_BATCH_US:14.3f} {'':>14s}")
-    widest = rows[f"ensemble, {simd.width_label(max(simd.usable_widths()))}"]
+        print(f"{name:50s} {r['cpu_us']:14.3f} {r['wall_us']:14.3f}{setup}")
+    print(f"{'fixed-time batch (removed; docs/performance.md)':50s} {OLD_BATCH_US:14.3f} {'':>14s}")
+    for m, d in worst.items():
+        print(
+            f"sim.math={m}: {simd.width_label(top)} against scalar lanes: {d['status_or_steps']:.0f} lanes differ in "
+            f"status or steps, worst relative difference of a result column {d['relative']:.3g}"
+        )
+    widest = rows[f"ensemble, {simd.width_label(top)}, libm"]
     verdict = "met" if widest["cpu_us"] <= TARGET_US else "MISSED"
-    print(f"widest width: {widest['cpu_us']:.3f} us per lane-step per core against {TARGET_US} ({verdict})")
-    out: dict[str, Any] = {"load": load, "lanes": len(lanes), "steps": args.steps, "rows": rows}
+    sleef = rows[f"ensemble, {simd.width_label(top)}, sleef"]["cpu_us"]
+    print(
+        f"widest width, default sim.math=libm: {widest['cpu_us']:.3f} us per lane-step per core against {TARGET_US} "
+        f"({verdict}); sim.math=sleef: {sleef:.3f} ({sleef / widest['cpu_us']:.2f} x)"
+    )
+    out: dict[str, Any] = {"load": load, "lanes": len(lanes), "steps": args.steps, "rows": rows, "worst": worst}
     if args.ray:
         r = time_ray(lanes, args.steps)
         verdict = "met" if r["ray"] >= 0.85 * r["local"] else "MISSED"
