@@ -4,7 +4,7 @@ VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
-.PHONY: install fmus test test-all fuzz reproduce lint clean
+.PHONY: install sleef fmus test test-all fuzz reproduce lint clean
 
 $(BIN)/python:
 	$(PYTHON) -m venv $(VENV)
@@ -25,7 +25,18 @@ $(STAMP): $(BIN)/python pyproject.toml constraints.txt setup.py
 	$(BIN)/python -m pip install --quiet --no-deps -c constraints.txt $(COFMUPY)
 	touch $(STAMP)
 
-install: $(STAMP)
+install: sleef $(STAMP)
+
+# SLEEF, the vector math library of sim.math=sleef (docs/ensemble.md, "SIMD agreement"): Debian's libsleef-dev and
+# pkg-config, which gives its flags, installed when pkg-config does not know it (the package lists refreshed only
+# then, when the install fails on empty ones; as root, else through sudo). Quiet when it is there.
+SUDO := $(if $(filter 0,$(shell id -u)),,sudo)
+APT := DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends pkg-config libsleef-dev
+sleef:
+	@pkg-config --exists sleef 2>/dev/null || { command -v apt-get >/dev/null || \
+	  { echo "make: sim.math=sleef needs SLEEF 3.5 (libsleef-dev) and pkg-config; install them, then rerun" >&2; exit 1; }; \
+	  echo "make: installing SLEEF (apt-get install libsleef-dev)"; \
+	  $(SUDO) sh -c '$(APT) >/dev/null 2>&1 || { apt-get update -qq && $(APT) >/dev/null; }'; }
 
 # FMI 2.0 FMUs of plant, controller and wall in fmus/, FMI 3.0 ones in fmus/fmi3/ (rebuilt when their input hash changes)
 fmus: install
