@@ -29,7 +29,7 @@ def test_unknown_group_option_lists_the_available_ones():
 
 
 def test_unknown_override_key_is_refused_with_the_valid_keys():
-    valid = "duration, isolate, max_halvings, minor_tol, on_discard, step, substeps"
+    valid = "duration, isolate, math, max_halvings, minor_tol, on_discard, step, substeps"
     with pytest.raises(ConfigError, match=rf"(?s)stepp.*valid keys at sim: {valid}"):
         load_config(["sim.stepp=1e-5"])
 
