@@ -11,8 +11,10 @@ import re
 import numpy as np
 import pandas as pd
 import pytest
+from test_bad_input import SHORT, clean, one_line, result, script, summary
 from test_ensemble import assert_lanes_are_native_runs
 
+from vafts_cosim.app import EXIT_CODES
 from vafts_cosim.codegen import mathlib
 from vafts_cosim.config.compose import load_config
 from vafts_cosim.engines import simd
@@ -89,3 +91,16 @@ def test_vector_lanes_under_sleef_give_the_scalar_lanes_table_bit_for_bit(graph)
     }
     for w, table in tables.items():
         pd.testing.assert_frame_equal(table, tables[1], check_exact=True, obj=f"width {w}")
+
+
+@pytest.mark.slow
+def test_vafts_sim_names_the_valid_maths_and_refuses_sleef_with_fmus_in_one_line(tmp_path, fmus):
+    bad = script("vafts-sim", "sim.math=foo", cwd=tmp_path)
+    clean(bad, EXIT_CODES["error"])
+    assert "expected one of [libm, sleef]" in one_line(bad)
+    run = tmp_path / "fmu_run"
+    proc = script("vafts-sim", "graph=paper", "engine=master", *SLEEF, *SHORT, f"hydra.run.dir={run}", cwd=tmp_path)
+    clean(proc, EXIT_CODES["error"])
+    line = result(proc)
+    assert line.startswith("[error]") and "the FMU components plant, wall, controller call the platform's libm" in line
+    assert summary(run)["status"] == "error"
