@@ -72,15 +72,17 @@ def time_lanes(lanes: pd.DataFrame, steps: int, width: int, math: str) -> tuple[
     return {"cpu_us": best_cpu / done * 1e6, "wall_us": best_wall / done * 1e6, "setup_s": setup}, dict(rows)
 
 
-def worst_difference(a: dict[int, dict], b: dict[int, dict]) -> dict[str, float]:
-    """Lanes whose status or step count differ, and the worst relative difference of any numeric result column."""
+def worst_difference(a: dict[int, dict], b: dict[int, dict]) -> dict[str, Any]:
+    """Lanes whose status or step count differ, and the worst relative difference of any numeric result column
+    (with its column)."""
     status = sum((a[i]["status"], a[i]["steps"]) != (b[i]["status"], b[i]["steps"]) for i in a)
-    worst = 0.0
+    worst, where = 0.0, "none"
     for i in a:
         for key, x in a[i].items():
             if isinstance(x, float) and math.isfinite(x) and math.isfinite(b[i][key]) and x != b[i][key]:
-                worst = max(worst, abs(x - b[i][key]) / max(abs(x), 1e-300))
-    return {"status_or_steps": float(status), "relative": worst}
+                d = abs(x - b[i][key]) / max(abs(x), 1e-300)
+                worst, where = max((worst, where), (d, key))
+    return {"status_or_steps": float(status), "relative": worst, "column": where}
 
 
 def time_native(steps: int, math: str) -> dict[str, float]:
@@ -161,7 +163,7 @@ def main() -> None:
     for m, d in worst.items():
         print(
             f"sim.math={m}: {simd.width_label(top)} against scalar lanes: {d['status_or_steps']:.0f} lanes differ in "
-            f"status or steps, worst relative difference of a result column {d['relative']:.3g}"
+            f"status or steps, worst relative difference of a result column {d['relative']:.3g} ({d['column']})"
         )
     widest = rows[f"ensemble, {simd.width_label(top)}, libm"]
     verdict = "met" if widest["cpu_us"] <= TARGET_US else "MISSED"
