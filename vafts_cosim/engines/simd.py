@@ -7,7 +7,8 @@ statement per instruction, every operation a function of ``c/lane_ops.h`` on the
 At W = 1 ``V`` is ``double`` and every operation is the one CasADi's generated C performs (the
 same libm calls, the same order), so a lane gives the fused loop's numbers bit for bit; at W = 4
 (AVX2) or 8 (AVX-512) ``V`` is a GCC vector type, the selects are bit masks and sin, cos, exp,
-pow, tanh, log and atan2 are glibc's libmvec variants.
+pow, tanh, log and atan2 are glibc's libmvec variants, or under ``sim.math=sleef`` SLEEF's finz
+functions at every width, which give the same bits in every lane (vafts_cosim.codegen.mathlib).
 """
 
 from __future__ import annotations
@@ -25,7 +26,8 @@ C_DIR = Path(__file__).resolve().parent / "c"
 #: lane widths the kernels are built for, by the CPU feature they need (``None``: any x86-64 or other CPU)
 WIDTHS = {8: "avx512f", 4: "avx2", 1: None}
 #: compiler flags per width: FMA contraction off, so that a vector lane rounds as a scalar one (the remaining
-#: differences are libmvec's, a few ulp); -O3 buys about 4 % on the vector kernels, changing no rounding
+#: differences are libmvec's, a few ulp, and none under sim.math=sleef); -O3 buys about 4 % on the vector kernels,
+#: changing no rounding
 WIDTH_FLAGS = {
     8: ("-O3", "-mavx512f", "-ffp-contract=off", "-Wl,--no-as-needed", "-lmvec"),
     4: ("-O3", "-mavx2", "-ffp-contract=off", "-Wl,--no-as-needed", "-lmvec"),
