@@ -24,6 +24,7 @@ stages:
       - vafts_cosim/blocks
       - vafts_cosim/config
       - vafts_cosim/clock.py
+      - vafts_cosim/codegen
       - vafts_cosim/errors.py
       - vafts_cosim/controllers
       - vafts_cosim/layout.py
