@@ -37,7 +37,7 @@ def test_sleef_with_fmu_components_stops_with_one_line_naming_them(fmus):
     with pytest.raises(ConfigError) as err:
         make_engine(cfg)
     assert "\n" not in str(err.value)
-    assert re.search(r"FMU components plant, wall, controller .* libm", str(err.value)), err.value
+    assert re.search(r"components plant \(fmu\), wall \(fmu\), controller \(fmu\) cannot .* libm", str(err.value))
 
 
 def test_missing_sleef_or_fma_names_what_is_missing_and_the_install(monkeypatch):
@@ -74,6 +74,20 @@ def test_engine_native_under_sleef_calls_sleef_and_still_converges():
 
 
 @needs_sleef
+def test_the_compiled_core_and_the_python_loop_over_native_blocks_call_sleef_alike():
+    """engine=master over native blocks compiles each block's C under sim.math too: the compiled core and the
+    Python loop (the same block libraries) agree bit for bit, and differ from libm's run in the last bits."""
+    base = ["graph=paper_native", "engine=master", "sim.duration=0.05"]
+    libm = simulate(load_config(base))
+    core = simulate(load_config([*base, *SLEEF]))
+    loop = simulate(load_config([*base, *SLEEF, "engine.compiled=false"]))
+    assert core.outcome.status == loop.outcome.status == "ok"
+    np.testing.assert_array_equal(core.rows, loop.rows)
+    assert not np.array_equal(core.rows, libm.rows)
+    np.testing.assert_allclose(core.rows, libm.rows, rtol=1e-6, atol=1e-9)
+
+
+@needs_sleef
 @pytest.mark.parametrize("graph", ["paper_native", "robot"])
 def test_a_scalar_lane_under_sleef_is_engine_native_under_sleef_bit_for_bit(graph):
     lanes = pd.DataFrame({"scenario.q0[2]": [0.55, 0.6], "controller.aftsmc.kp": [10.0, 12.0]})
@@ -102,5 +116,5 @@ def test_vafts_sim_names_the_valid_maths_and_refuses_sleef_with_fmus_in_one_line
     proc = script("vafts-sim", "graph=paper", "engine=master", *SLEEF, *SHORT, f"hydra.run.dir={run}", cwd=tmp_path)
     clean(proc, EXIT_CODES["error"])
     line = result(proc)
-    assert line.startswith("[error]") and "the FMU components plant, wall, controller call the platform's libm" in line
+    assert line.startswith("[error]") and "components plant (fmu), wall (fmu), controller (fmu) cannot honour" in line
     assert summary(run)["status"] == "error"

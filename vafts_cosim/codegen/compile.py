@@ -18,6 +18,7 @@ from pathlib import Path
 import casadi as ca
 import numpy as np
 
+from vafts_cosim.codegen.mathlib import with_math
 from vafts_cosim.paths import data_root
 
 #: -fno-math-errno and -fno-semantic-interposition change no result (libm returns the same values, no errno
@@ -93,10 +94,13 @@ def compile_c(
     return lib, digest
 
 
-def compile_functions(functions: list[ca.Function], name: str, cache: Path | None = None) -> CompiledLibrary:
-    """Generate, compile (unless cached) and return the library holding ``functions``."""
-    sources = generate_c(functions, name)
-    lib, digest = compile_c(sources, name, cache=cache)
+def compile_functions(
+    functions: list[ca.Function], name: str, cache: Path | None = None, math: str = "libm"
+) -> CompiledLibrary:
+    """Generate, compile (unless cached) and return the library holding ``functions``, calling ``math``'s
+    elementary functions (sim.math)."""
+    sources, flags = with_math(generate_c(functions, name), math)
+    lib, digest = compile_c(sources, name, flags, cache=cache)
     return CompiledLibrary(path=lib, source_dir=lib.parent, digest=digest, names=tuple(f.name() for f in functions))
 
 

@@ -3,7 +3,8 @@
 ``libm`` (the default): the platform's libm in scalar code, glibc's libmvec in the ensemble's vector lanes;
 they differ by a few ulp per call. ``sleef``: SLEEF's deterministic ``finz`` functions (FMA family) at every
 width, which give the same bits in every lane width and on every x86-64 CPU with FMA (docs/ensemble.md,
-"SIMD agreement"). The scalar mapping is ``c/sleef_libm.h``, included first in every generated C file.
+"SIMD agreement"). The scalar mapping is ``c/sleef_libm.h``, included first in every generated C file of
+native blocks (engine=native's fused loop, engine=master's block libraries, the ensemble's kernels).
 """
 
 from __future__ import annotations

@@ -99,15 +99,16 @@ def constant_outputs(spec: BlockSpec, fixed: tuple[tuple[int, float], ...], para
 
 
 @functools.cache
-def block_library(name: str, fixed: tuple[tuple[int, float], ...] = ()) -> CompiledLibrary:
-    """The compiled functions of native block ``name`` with the ``fixed`` parameter entries, in one shared
-    library (cached on disk by source hash: one per combination of modes and effects a run uses)."""
-    return compile_functions(block_functions(block(name), fixed), f"block_{name}")
+def block_library(name: str, fixed: tuple[tuple[int, float], ...] = (), math: str = "libm") -> CompiledLibrary:
+    """The compiled functions of native block ``name`` with the ``fixed`` parameter entries under sim.math
+    ``math``, in one shared library (cached on disk by source hash: one per combination of modes and effects a
+    run uses)."""
+    return compile_functions(block_functions(block(name), fixed), f"block_{name}", math=math)
 
 
 @functools.cache
-def _library(name: str, fixed: tuple[tuple[int, float], ...]) -> dict[str, ca.Function]:
-    lib = block_library(name, fixed)
+def _library(name: str, fixed: tuple[tuple[int, float], ...], math: str) -> dict[str, ca.Function]:
+    lib = block_library(name, fixed, math)
     return {n: lib.load(n) for n in lib.names}
 
 
@@ -122,7 +123,8 @@ class NativeBlock(Component):
         self.spec = spec
         self.params = np.array([float(graph_block.parameters[n]) for n in spec.parameter_names])
         self.fixed = spec.fixed_entries(self.params)
-        lib = _library(spec.name, self.fixed)
+        self.math = graph_block.math
+        lib = _library(spec.name, self.fixed, self.math)
         self._out = BufferedFunction(lib[spec.output.name()])  # t, x, u, p
         self._out.args[3][:] = self.params
         self._x = self._out.args[1]

@@ -289,7 +289,7 @@ class CompiledLoop:
     def _native(self, b: int, comp: NativeBlock, keep: Keep) -> Block:
         """The table entry of a native block: its state, inputs and outputs as buffers of the calls."""
         s, spec = self.s, comp.spec
-        calls = NativeCalls(block_library(spec.name, comp.fixed), keep)
+        calls = NativeCalls(block_library(spec.name, comp.fixed, comp.math), keep)
         params, t_p, h_p = keep.doubles(comp.params), keep.doubles(1), keep.doubles(1)
         x_p, x_next_p = keep.doubles(comp.x0), keep.doubles(spec.state.size)
         u_p, y_p = keep.doubles(comp.u0), keep.doubles(spec.outputs.size)

@@ -63,18 +63,15 @@ def stop_policy(graph: GraphSpec, cfg: DictConfig) -> StopPolicy:
 
 
 def refuse_math(graph: GraphSpec, math: str) -> None:
-    """engine=master runs libm only: its FMUs' binaries call the platform's libm, and its native blocks' C follows
-    the master's (one math per run)."""
-    if math == "libm":
-        return
-    fmus = [b.name for b in graph.blocks if b.kind == "fmu"]
-    where = "engine=native and the ensemble (graphs of native blocks)"
-    if fmus:
+    """Under sim.math other than libm, engine=master runs graphs of native blocks only: an FMU's binary calls the
+    platform's libm, a hardware link's device computes with its own."""
+    other = [f"{b.name} ({b.kind})" for b in graph.blocks if b.kind != "native"]
+    if math != "libm" and other:
         raise ConfigError(
-            f"sim.math={math}: the FMU components {', '.join(fmus)} call the platform's libm (their binaries) and "
-            f"cannot honour it; it runs on {where}: use sim.math=libm with FMUs"
+            f"sim.math={math}: the components {', '.join(other)} cannot honour it (an FMU's binary calls the "
+            "platform's libm, a device computes with its own); it runs on graphs of native blocks (engine=native, "
+            "engine=master, the ensemble): use sim.math=libm with them"
         )
-    raise ConfigError(f"sim.math={math} runs on {where}, not on engine=master: use engine=native or sim.math=libm")
 
 
 def make_engine(cfg: DictConfig) -> Engine:

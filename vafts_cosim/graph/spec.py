@@ -25,6 +25,7 @@ from omegaconf import DictConfig, OmegaConf
 
 from vafts_cosim.blocks import BLOCK_FACTORIES, block, by_model_identifier
 from vafts_cosim.blocks.spec import BlockSpec
+from vafts_cosim.codegen.mathlib import math_of
 from vafts_cosim.config.packing import PARAMETER_SOURCES, block_parameters, native_model, robust
 from vafts_cosim.errors import ConfigError, WiringError
 from vafts_cosim.fmu.catalog import own_fmu, planned_description
@@ -61,6 +62,8 @@ class GraphBlock:
     output_types: tuple[str, ...] = ()
     model_description: ModelDescription | None = None
     link: DictConfig | None = None
+    #: a native block's sim.math: the elementary functions of its compiled C (vafts_cosim.codegen.mathlib)
+    math: str = "libm"
 
     def depends(self, output: str) -> frozenset[str]:
         return self.feedthrough.get(output, frozenset())
@@ -230,8 +233,9 @@ def fmu_block(name: str, path: Path, multiple: int, params: dict[str, Any]) -> G
     )
 
 
-def native_block(name: str, spec: BlockSpec, multiple: int, params: dict[str, Any]) -> GraphBlock:
-    """A native block: ports and feedthrough of its declaration; every parameter must be given."""
+def native_block(name: str, spec: BlockSpec, multiple: int, params: dict[str, Any], math: str = "libm") -> GraphBlock:
+    """A native block: ports and feedthrough of its declaration; every parameter must be given; its C calls
+    ``math``'s functions."""
     start = dict.fromkeys(spec.input_names, 0.0)
     for key, value in params.items():
         require_name(f"parameter or input of native block {name!r}", key, spec.parameter_names + spec.input_names)
@@ -251,6 +255,7 @@ def native_block(name: str, spec: BlockSpec, multiple: int, params: dict[str, An
         parameters=params,
         spec=spec,
         output_types=("Real",) * len(spec.output_names),
+        math=math,
     )
 
 
@@ -301,7 +306,7 @@ def _graph_block(name: str, spec: DictConfig, cfg: DictConfig) -> GraphBlock:
         model = spec.model.name
         require_name("native model", model, sorted(BLOCK_FACTORIES))
         model = native_model(model, cfg)
-        return native_block(name, block(model), multiple, params)
+        return native_block(name, block(model), multiple, params, math_of(cfg))
     return _hardware_block(name, spec.link, multiple, params)
 
 
