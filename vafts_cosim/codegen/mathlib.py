@@ -42,7 +42,8 @@ def cpu_flags() -> frozenset[str]:
 
 @functools.cache
 def sleef_flags() -> tuple[str, ...]:
-    """The compiler and linker flags of SLEEF (``pkg-config sleef``), checked: header, library and an FMA CPU.
+    """The compiler and linker flags of SLEEF (``pkg-config sleef``), checked: the pkg-config entry (libsleef-dev's,
+    beside the header), the loadable library and an FMA CPU.
 
     Raises :class:`~vafts_cosim.errors.ConfigError` with one line naming what is missing."""
     pkg = shutil.which("pkg-config")
