@@ -15,6 +15,7 @@ from typing import Protocol
 import numpy as np
 from omegaconf import DictConfig, open_dict
 
+from vafts_cosim.codegen.mathlib import math_of
 from vafts_cosim.components.instances import instantiate
 from vafts_cosim.engines.compiled import CompiledLoop, c_entry_points
 from vafts_cosim.engines.python import PythonLoop, RecordSink, Rollback
@@ -61,6 +62,18 @@ def stop_policy(graph: GraphSpec, cfg: DictConfig) -> StopPolicy:
     return StopPolicy.of(graph.signals, declared, graph.roles(), cfg)
 
 
+def refuse_math(graph: GraphSpec, math: str) -> None:
+    """Under sim.math other than libm, engine=master runs graphs of native blocks only: an FMU's binary calls the
+    platform's libm, a hardware link's device computes with its own."""
+    other = [f"{b.name} ({b.kind})" for b in graph.blocks if b.kind != "native"]
+    if math != "libm" and other:
+        raise ConfigError(
+            f"sim.math={math}: the components {', '.join(other)} cannot honour it (an FMU's binary calls the "
+            "platform's libm, a device computes with its own); it runs on graphs of native blocks (engine=native, "
+            "engine=master, the ensemble): use sim.math=libm with them"
+        )
+
+
 def make_engine(cfg: DictConfig) -> Engine:
     """The engine of ``cfg`` over ``cfg.graph``, built and checked (components built, not yet running)."""
     if int(cfg.log.every) < 1:
@@ -72,7 +85,9 @@ def make_engine(cfg: DictConfig) -> Engine:
     if cfg.engine.name.name == "native":
         from vafts_cosim.engines.fused import FusedLoop
 
-        return Engine(graph, schedule, FusedLoop(graph, schedule, h, int(cfg.engine.chunk), policy), "fused")
+        loop = FusedLoop(graph, schedule, h, int(cfg.engine.chunk), policy, math_of(cfg))
+        return Engine(graph, schedule, loop, "fused")
+    refuse_math(graph, math_of(cfg))
     rollback = None
     if cfg.sim.on_discard.name == "retry":
         Rollback.refusal(graph, schedule)
