@@ -6,7 +6,7 @@ jobs:
   command: vafts-sim engine=native log.reproducible=true scenario=collision controller=aftsmc
     sim.duration=3.0 log.every=200 outer_loop=vac sim.step=5.0e-06 experiment=sweep
     experiment.record=all 'experiment.axes=["scenario.contact.damping=2.5,7.5"]'
-  config_sha256: f47483bd2590fc15dbaf4b90ef3ecaeb122e146313f6b6b5b1f798906a11c5cf
+  config_sha256: 4f282576f37378f0685967d40002a48adb95d6cc250f8ac8e90f09ca57169d8b
   ignored:
   - controller.smc
   - link
@@ -198,6 +198,7 @@ jobs:
       torque_abort: 1000.0
       on_discard: stop
       max_halvings: 4
+      math: libm
     log:
       every: 200
       encoding: ros2
@@ -301,7 +302,7 @@ jobs:
   command: vafts-sim engine=native log.reproducible=true scenario=collision controller=aftsmc
     sim.duration=3.0 log.every=200 outer_loop=fixed_admittance sim.step=5.0e-06 experiment=sweep
     experiment.record=all 'experiment.axes=["scenario.contact.damping=2.5,7.5"]'
-  config_sha256: 7c0b549ed28574c84368028e75f79a8cddb5f49c24ff09e1a5a58c5354f54c6b
+  config_sha256: 03e3aa3292894cb59e6b4f9ec648e937ce97f330f4a9cbf7101d6d0c7fb19ba7
   ignored:
   - controller.smc
   - link
@@ -493,6 +494,7 @@ jobs:
       torque_abort: 1000.0
       on_discard: stop
       max_halvings: 4
+      math: libm
     log:
       every: 200
       encoding: ros2

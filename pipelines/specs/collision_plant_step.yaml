@@ -5,7 +5,7 @@ jobs:
 - run: collision_plant_step/0
   command: vafts-sim engine=native log.reproducible=true scenario=collision controller=aftsmc
     sim.duration=3.0 log.every=200 outer_loop=vac sim.step=2.0e-05 sim.substeps=2
-  config_sha256: e2e6506391869bdb7c6a6bee1cf1f146d2308ad57ab5cef5c6b64b43adefe728
+  config_sha256: c43ac61cc0d1ec61dd8572c3dbecdbf64c3d04b4731a98e0d01c6230b0aed512
   ignored:
   - controller.smc
   - link
@@ -197,6 +197,7 @@ jobs:
       torque_abort: 1000.0
       on_discard: stop
       max_halvings: 4
+      math: libm
     log:
       every: 200
       encoding: ros2
@@ -268,7 +269,7 @@ jobs:
 - run: collision_plant_step/1
   command: vafts-sim engine=native log.reproducible=true scenario=collision controller=aftsmc
     sim.duration=3.0 log.every=200 outer_loop=vac sim.step=2.0e-05 sim.substeps=4
-  config_sha256: f3310e47c1d7fe0b2e17b94d41cdc7357fcd5e81be17c59e349d23ee11abd678
+  config_sha256: 9fe3353523bbcbee4be922627ca5ace7f76a30c58bfd167ccacf37d0db3bc064
   ignored:
   - controller.smc
   - link
@@ -460,6 +461,7 @@ jobs:
       torque_abort: 1000.0
       on_discard: stop
       max_halvings: 4
+      math: libm
     log:
       every: 200
       encoding: ros2
@@ -531,7 +533,7 @@ jobs:
 - run: collision_plant_step/2
   command: vafts-sim engine=native log.reproducible=true scenario=collision controller=aftsmc
     sim.duration=3.0 log.every=200 outer_loop=vac sim.step=2.0e-05 sim.substeps=8
-  config_sha256: 2201e739f2e75f64296a9fbfb13eac308ff03c9d360f90feaf778c2416bb3104
+  config_sha256: 033964ac0db074378882ad2822641d3ee9693cdb8f69a5baea1f6a2591be62ac
   ignored:
   - controller.smc
   - link
@@ -723,6 +725,7 @@ jobs:
       torque_abort: 1000.0
       on_discard: stop
       max_halvings: 4
+      math: libm
     log:
       every: 200
       encoding: ros2
@@ -794,7 +797,7 @@ jobs:
 - run: collision_plant_step/3
   command: vafts-sim engine=native log.reproducible=true scenario=collision controller=aftsmc
     sim.duration=3.0 log.every=200 outer_loop=fixed_admittance sim.step=2.0e-05 sim.substeps=2
-  config_sha256: fef5a61f89706c521880885f10b5819b9225a81ade1307b38041718b2b181e19
+  config_sha256: a427fb9925a36be46294c89bb7a92247ce494f85bd60d18db6398d1bda8e3a2a
   ignored:
   - controller.smc
   - link
@@ -986,6 +989,7 @@ jobs:
       torque_abort: 1000.0
       on_discard: stop
       max_halvings: 4
+      math: libm
     log:
       every: 200
       encoding: ros2
@@ -1057,7 +1061,7 @@ jobs:
 - run: collision_plant_step/4
   command: vafts-sim engine=native log.reproducible=true scenario=collision controller=aftsmc
     sim.duration=3.0 log.every=200 outer_loop=fixed_admittance sim.step=2.0e-05 sim.substeps=4
-  config_sha256: 7adf70cc8432ab6264c536d5e3035a9bd46be555409c0209fe4a8e1801592064
+  config_sha256: 9c7a174b468511b1e5596d5109e1372022b2c1e5ee0767a84cdbf69d3ce7b447
   ignored:
   - controller.smc
   - link
@@ -1249,6 +1253,7 @@ jobs:
       torque_abort: 1000.0
       on_discard: stop
       max_halvings: 4
+      math: libm
     log:
       every: 200
       encoding: ros2
@@ -1320,7 +1325,7 @@ jobs:
 - run: collision_plant_step/5
   command: vafts-sim engine=native log.reproducible=true scenario=collision controller=aftsmc
     sim.duration=3.0 log.every=200 outer_loop=fixed_admittance sim.step=2.0e-05 sim.substeps=8
-  config_sha256: 63e74e6bdf4dc612ab50521402d72ecf943de89e7676e10b6553ba173c80c07d
+  config_sha256: b6be2e1810def4685045935fe44a7d20d1dfadb10d7b504e8be5015223eae04b
   ignored:
   - controller.smc
   - link
@@ -1512,6 +1517,7 @@ jobs:
       torque_abort: 1000.0
       on_discard: stop
       max_halvings: 4
+      math: libm
     log:
       every: 200
       encoding: ros2

@@ -5,7 +5,7 @@ jobs:
 - run: collision_step/0
   command: vafts-sim engine=native log.reproducible=true scenario=collision controller=aftsmc
     sim.duration=3.0 log.every=200 outer_loop=vac sim.step=4e-05
-  config_sha256: 51ccc44a85f28c0b9d156951e5511d180bebe64d7348ff4020c7bfca44509bdb
+  config_sha256: 03ca97a034bc56cb9d1fb7ad1b77837a31978583f4b741902322c0583bc0d01a
   ignored:
   - controller.smc
   - link
@@ -197,6 +197,7 @@ jobs:
       torque_abort: 1000.0
       on_discard: stop
       max_halvings: 4
+      math: libm
     log:
       every: 200
       encoding: ros2
@@ -268,7 +269,7 @@ jobs:
 - run: collision_step/1
   command: vafts-sim engine=native log.reproducible=true scenario=collision controller=aftsmc
     sim.duration=3.0 log.every=200 outer_loop=vac sim.step=2e-05
-  config_sha256: 39a7da003874d6f1e50b12a8d15fce711c0749ed4e0d1f57767df74e8e671fc8
+  config_sha256: b4e3c62b8480d9dfed4fc14d4e1125af524defad19e5f0dfbaa57a7c0159aad8
   ignored:
   - controller.smc
   - link
@@ -460,6 +461,7 @@ jobs:
       torque_abort: 1000.0
       on_discard: stop
       max_halvings: 4
+      math: libm
     log:
       every: 200
       encoding: ros2
@@ -531,7 +533,7 @@ jobs:
 - run: collision_step/2
   command: vafts-sim engine=native log.reproducible=true scenario=collision controller=aftsmc
     sim.duration=3.0 log.every=200 outer_loop=vac sim.step=1e-05
-  config_sha256: b613044ff790f3d6820d7310d60fce18a867433fb4e32dc1131c853d04ee75b5
+  config_sha256: e83c75527c230eaf8902a8b6952ad84ed77ef325d25ad1c362fc1266cca66d13
   ignored:
   - controller.smc
   - link
@@ -723,6 +725,7 @@ jobs:
       torque_abort: 1000.0
       on_discard: stop
       max_halvings: 4
+      math: libm
     log:
       every: 200
       encoding: ros2
@@ -794,7 +797,7 @@ jobs:
 - run: collision_step/3
   command: vafts-sim engine=native log.reproducible=true scenario=collision controller=aftsmc
     sim.duration=3.0 log.every=200 outer_loop=vac sim.step=5e-06
-  config_sha256: cd87cdfa4fafa9538f267fd1a00031b2125140e45d51355729de9f0126a546f3
+  config_sha256: 850b8a37309c77a35e55e7ce83e9f98f1def63764cada28e767be64f1033f678
   ignored:
   - controller.smc
   - link
@@ -986,6 +989,7 @@ jobs:
       torque_abort: 1000.0
       on_discard: stop
       max_halvings: 4
+      math: libm
     log:
       every: 200
       encoding: ros2
@@ -1057,7 +1061,7 @@ jobs:
 - run: collision_step/4
   command: vafts-sim engine=native log.reproducible=true scenario=collision controller=aftsmc
     sim.duration=3.0 log.every=200 outer_loop=fixed_admittance sim.step=4e-05
-  config_sha256: 51914c4d46e2b5406575817539a8fa3bbb63c3d5b9a421ab084dc5aeab6f8696
+  config_sha256: 72a10d45c191934df2e72c015fe19596c29f95a80e7ad2372714f58c9a5a26f9
   ignored:
   - controller.smc
   - link
@@ -1249,6 +1253,7 @@ jobs:
       torque_abort: 1000.0
       on_discard: stop
       max_halvings: 4
+      math: libm
     log:
       every: 200
       encoding: ros2
@@ -1320,7 +1325,7 @@ jobs:
 - run: collision_step/5
   command: vafts-sim engine=native log.reproducible=true scenario=collision controller=aftsmc
     sim.duration=3.0 log.every=200 outer_loop=fixed_admittance sim.step=2e-05
-  config_sha256: 4b46182b65fb1f628b59efc0ebb01097c76adb815084e63b2c3b198f11427fe7
+  config_sha256: 6364ad2c6bbe629fa29cb5f4b6a77424bd825212e09370dd984307707b6dce3d
   ignored:
   - controller.smc
   - link
@@ -1512,6 +1517,7 @@ jobs:
       torque_abort: 1000.0
       on_discard: stop
       max_halvings: 4
+      math: libm
     log:
       every: 200
       encoding: ros2
@@ -1583,7 +1589,7 @@ jobs:
 - run: collision_step/6
   command: vafts-sim engine=native log.reproducible=true scenario=collision controller=aftsmc
     sim.duration=3.0 log.every=200 outer_loop=fixed_admittance sim.step=1e-05
-  config_sha256: f85a81bd8ac85d5c36893f6ff41841447cf76886fbfe9ed5b4e7897f97100349
+  config_sha256: 3f6240341120bf17a18f48722a0c5a37350e09b4bc78a825ff743f210f1bcc5f
   ignored:
   - controller.smc
   - link
@@ -1775,6 +1781,7 @@ jobs:
       torque_abort: 1000.0
       on_discard: stop
       max_halvings: 4
+      math: libm
     log:
       every: 200
       encoding: ros2
@@ -1846,7 +1853,7 @@ jobs:
 - run: collision_step/7
   command: vafts-sim engine=native log.reproducible=true scenario=collision controller=aftsmc
     sim.duration=3.0 log.every=200 outer_loop=fixed_admittance sim.step=5e-06
-  config_sha256: 97a17af470e5d2aac7c2bc1c6a2eb3746076c64fca5c635adb68377e403ae7d1
+  config_sha256: cb9335959c237a653e2a6add3696a88de17cb145ade2b3d513ccc28ceae8eca5
   ignored:
   - controller.smc
   - link
@@ -2038,6 +2045,7 @@ jobs:
       torque_abort: 1000.0
       on_discard: stop
       max_halvings: 4
+      math: libm
     log:
       every: 200
       encoding: ros2

@@ -6,7 +6,7 @@ jobs:
   command: vafts-sim engine=native log.reproducible=true scenario=collision controller=aftsmc
     sim.duration=3.0 log.every=200 outer_loop=vac sim.step=5.0e-06 experiment=sweep
     experiment.record=all 'experiment.axes=["scenario.contact.stiffness=1800.0,2200.0"]'
-  config_sha256: 990e0726183b534647a85dd81b1f1aaa27167eb4c0586dcc7cb57de12a8b987d
+  config_sha256: f8f8465c2efa004d9ea4d3aa6575cde62167182906f122ca0852104da8ef99a6
   ignored:
   - controller.smc
   - link
@@ -198,6 +198,7 @@ jobs:
       torque_abort: 1000.0
       on_discard: stop
       max_halvings: 4
+      math: libm
     log:
       every: 200
       encoding: ros2
@@ -301,7 +302,7 @@ jobs:
   command: vafts-sim engine=native log.reproducible=true scenario=collision controller=aftsmc
     sim.duration=3.0 log.every=200 outer_loop=fixed_admittance sim.step=5.0e-06 experiment=sweep
     experiment.record=all 'experiment.axes=["scenario.contact.stiffness=1800.0,2200.0"]'
-  config_sha256: 8784bc2b0a9663ede033db7fa13c4abc4fcf28c06d9eb36b0ac0edfe3fdc49cb
+  config_sha256: a5fcc09881f90fc6e6d4f6ed6e940cc7c78ebd8b2a300652b7bc353c444ad378
   ignored:
   - controller.smc
   - link
@@ -493,6 +494,7 @@ jobs:
       torque_abort: 1000.0
       on_discard: stop
       max_halvings: 4
+      math: libm
     log:
       every: 200
       encoding: ros2

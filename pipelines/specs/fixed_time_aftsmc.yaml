@@ -3,7 +3,7 @@
 run: fixed_time_aftsmc
 command: vafts-sim engine=native log.reproducible=true experiment=fixed_time experiment.samples=256
   controller=aftsmc sim.step=2.0e-05
-config_sha256: b10510cff3ce65482ce33d23aca0b32769c3ba11e0f4da98a5083fb0f2cf03f5
+config_sha256: 4b0136a32484a9a9f38ba7b009387d62700f723d399d1349c81b057365dafecf
 ignored:
 - controller.smc
 - link
@@ -195,6 +195,7 @@ config:
     torque_abort: 10000.0
     on_discard: stop
     max_halvings: 4
+    math: libm
   log:
     every: 50
     encoding: ros2

@@ -3,7 +3,7 @@
 run: fixed_time_aftsmc_printed
 command: vafts-sim engine=native log.reproducible=true experiment=fixed_time experiment.samples=128
   controller=aftsmc controller.switching_form=printed sim.step=2.0e-05
-config_sha256: 16fbb1ff9ff83540c14387dcc51a42c82eb2c458ec53993c836c95d913480ed8
+config_sha256: 0607db51e8da9c05a269a496b7fff8eb6f983216e6046ad7879f5073e397efaf
 ignored:
 - controller.smc
 - link
@@ -195,6 +195,7 @@ config:
     torque_abort: 10000.0
     on_discard: stop
     max_halvings: 4
+    math: libm
   log:
     every: 50
     encoding: ros2

@@ -3,7 +3,7 @@
 run: fixed_time_smc
 command: vafts-sim engine=native log.reproducible=true experiment=fixed_time experiment.samples=128
   controller=smc sim.step=2.0e-05
-config_sha256: ae18bd5ee42995132e9125949cc302d3a7f06ff3c1fc878a5d2ae184312e3546
+config_sha256: d01fb4a942c081ec86260f5971b4713fd3ac18f67f62de383d70209d27b603c1
 ignored:
 - link
 - device
@@ -208,6 +208,7 @@ config:
     torque_abort: 10000.0
     on_discard: stop
     max_halvings: 4
+    math: libm
   log:
     every: 50
     encoding: ros2

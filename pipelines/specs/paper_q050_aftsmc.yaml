@@ -3,7 +3,7 @@
 run: paper_q050_aftsmc
 command: vafts-sim engine=native log.reproducible=true scenario=paper_q050 controller=aftsmc
   outer_loop=none sim.step=2.0e-05 sim.duration=10.0
-config_sha256: b052001f2462d89fd58290ad23665f861b8490a3e7dae12a3b05ad19ac658f4b
+config_sha256: abafdc249a83088e007a01a1e5786dda7eef50de844bc8a7adcb2d22bc37cb59
 ignored:
 - controller.smc
 - link
@@ -195,6 +195,7 @@ config:
     torque_abort: 1000.0
     on_discard: stop
     max_halvings: 4
+    math: libm
   log:
     every: 50
     encoding: ros2

@@ -3,7 +3,7 @@
 run: paper_q050_smc
 command: vafts-sim engine=native log.reproducible=true scenario=paper_q050 controller=smc
   outer_loop=none sim.step=2.0e-05 sim.duration=10.0
-config_sha256: f4003cede140dca800074c3fc31e82bacd7d3431bd7fd36c51101f3f1867bc16
+config_sha256: c1352c05dadaccc306c8501f743bedf78afb1f5a2e6e531cefa4958bd01e57b7
 ignored:
 - link
 - device
@@ -208,6 +208,7 @@ config:
     torque_abort: 1000.0
     on_discard: stop
     max_halvings: 4
+    math: libm
   log:
     every: 50
     encoding: ros2

@@ -3,7 +3,7 @@
 run: paper_q055_aftsmc
 command: vafts-sim engine=native log.reproducible=true scenario=paper_q055 controller=aftsmc
   outer_loop=none sim.step=2.0e-05 sim.duration=10.0
-config_sha256: 178f96d817d0ad18cab84c27838e2404137dd22f82559abcd5c5e8ee1a7c8482
+config_sha256: b51596ebbafd57121588a4271068a528e5c2158f1ee9e53b6598baa673fc16f5
 ignored:
 - controller.smc
 - link
@@ -195,6 +195,7 @@ config:
     torque_abort: 1000.0
     on_discard: stop
     max_halvings: 4
+    math: libm
   log:
     every: 50
     encoding: ros2

@@ -3,7 +3,7 @@
 run: paper_q055_smc
 command: vafts-sim engine=native log.reproducible=true scenario=paper_q055 controller=smc
   outer_loop=none sim.step=2.0e-05 sim.duration=10.0
-config_sha256: 466e2633495a94c7e919e1a9e3dc049d92cd7db9744358a66c4319a65c5fce9f
+config_sha256: a8173c75a475f19e01819533b8bd66019c92ab335e55429b2d5733ffbbebcee4
 ignored:
 - link
 - device
@@ -208,6 +208,7 @@ config:
     torque_abort: 1000.0
     on_discard: stop
     max_halvings: 4
+    math: libm
   log:
     every: 50
     encoding: ros2

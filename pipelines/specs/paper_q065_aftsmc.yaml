@@ -3,7 +3,7 @@
 run: paper_q065_aftsmc
 command: vafts-sim engine=native log.reproducible=true scenario=paper_q065 controller=aftsmc
   outer_loop=none sim.step=2.0e-05 sim.duration=10.0
-config_sha256: 3ae6e77a6856512acee4e91a9a30821061faaab03b7fa4cee3d790aebeb80181
+config_sha256: 489aeac55c7ff79112f448e9a6effaa2b7b874b156e16cb032742e4e4033324c
 ignored:
 - controller.smc
 - link
@@ -195,6 +195,7 @@ config:
     torque_abort: 1000.0
     on_discard: stop
     max_halvings: 4
+    math: libm
   log:
     every: 50
     encoding: ros2

@@ -3,7 +3,7 @@
 run: paper_q065_smc
 command: vafts-sim engine=native log.reproducible=true scenario=paper_q065 controller=smc
   outer_loop=none sim.step=2.0e-05 sim.duration=10.0
-config_sha256: 5a33b3a0ef5225a9474d24cf87f34630a4980cbe59ee9232363a8a255f482ea2
+config_sha256: dbcffd04b9175acc4bab3bd11f4c234ae0c7752777a5231b5014c2c9666b28af
 ignored:
 - link
 - device
@@ -208,6 +208,7 @@ config:
     torque_abort: 1000.0
     on_discard: stop
     max_halvings: 4
+    math: libm
   log:
     every: 50
     encoding: ros2

@@ -3,7 +3,7 @@
 run: real_robot_aftsmc
 command: vafts-sim engine=native log.reproducible=true scenario=real_robot controller=aftsmc
   outer_loop=none sim.duration=20.0
-config_sha256: 3f51edf8451fa1c74ccde017ee14dc2c81796677e94ba0f2ba80eb010f17c58e
+config_sha256: add35e97cc1ebd95601ebb1b59360b9d05e4f0465836bea0031379dfa3231edc
 ignored:
 - controller.smc
 - link
@@ -195,6 +195,7 @@ config:
     torque_abort: 1000.0
     on_discard: stop
     max_halvings: 4
+    math: libm
   log:
     every: 1
     encoding: ros2

@@ -6,7 +6,7 @@ jobs:
   command: vafts-sim engine=native log.reproducible=true scenario=real_robot scenario.name=real_robot_sensitivity
     outer_loop=none sim.duration=20.0 log.every=5 controller=aftsmc experiment=sweep
     experiment.record=all 'experiment.axes=["plant.friction.scale=0,1,2,4","controller.model.mismatch.size=0,0.1,0.2,0.3"]'
-  config_sha256: f46a24cafd2a1415a6d480242e8ae6dafa9a78ff652845e7631cb0e2779654ed
+  config_sha256: 42f954b090cbc8855b6241260f922e4dc7d44d46b09649aed49d3248bcfc223a
   ignored:
   - controller.smc
   - link
@@ -198,6 +198,7 @@ jobs:
       torque_abort: 1000.0
       on_discard: stop
       max_halvings: 4
+      math: libm
     log:
       every: 5
       encoding: ros2
@@ -316,7 +317,7 @@ jobs:
   command: vafts-sim engine=native log.reproducible=true scenario=real_robot scenario.name=real_robot_sensitivity
     outer_loop=none sim.duration=20.0 log.every=5 controller=smc experiment=sweep
     experiment.record=all 'experiment.axes=["plant.friction.scale=0,1,2,4","controller.model.mismatch.size=0,0.1,0.2,0.3"]'
-  config_sha256: ff536266e10e474a0228a26e23799989c8c6990d7f47ecd7e5ce49e60274335f
+  config_sha256: aa589925ee99c0ea6ec2d3eb2f2327b8d00dc3e91462d9eab982ecd3a50f7919
   ignored:
   - link
   - device
@@ -521,6 +522,7 @@ jobs:
       torque_abort: 1000.0
       on_discard: stop
       max_halvings: 4
+      math: libm
     log:
       every: 5
       encoding: ros2

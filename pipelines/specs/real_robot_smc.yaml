@@ -3,7 +3,7 @@
 run: real_robot_smc
 command: vafts-sim engine=native log.reproducible=true scenario=real_robot controller=smc
   outer_loop=none sim.duration=20.0
-config_sha256: a3dfc9e89a688c3aae406c636f0637b195dbaa5bad514f174f24a2b4703feafd
+config_sha256: ace0be94161a6410bec4548b126e4b64326efcc86b9ea523fd67f970d9ad0bf0
 ignored:
 - link
 - device
@@ -208,6 +208,7 @@ config:
     torque_abort: 1000.0
     on_discard: stop
     max_halvings: 4
+    math: libm
   log:
     every: 1
     encoding: ros2

@@ -3,7 +3,7 @@
 run: real_robot_tuned_aftsmc
 command: vafts-sim engine=native log.reproducible=true scenario=real_robot_tuned controller=aftsmc
   outer_loop=none sim.duration=20.0
-config_sha256: a2547bfe179b1e2c944573c537e3a3faba4305d71a091a05ad8b45cf716ea9fd
+config_sha256: 2a6ff9b7d3e3c5cf9dbdc06d833cc34c9ffea68c4791f7c2d9557052525358eb
 ignored:
 - controller.smc
 - link
@@ -195,6 +195,7 @@ config:
     torque_abort: 1000.0
     on_discard: stop
     max_halvings: 4
+    math: libm
   log:
     every: 1
     encoding: ros2

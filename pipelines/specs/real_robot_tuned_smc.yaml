@@ -3,7 +3,7 @@
 run: real_robot_tuned_smc
 command: vafts-sim engine=native log.reproducible=true scenario=real_robot_tuned controller=smc
   outer_loop=none sim.duration=20.0
-config_sha256: 411108681afda16d019c61abae76cf06a1ff799dc815e48fd37cb0c3a265660c
+config_sha256: aa267be49a68529d1d918ffefc43c3591219922c0a910dc38d1b63103525fb07
 ignored:
 - link
 - device
@@ -208,6 +208,7 @@ config:
     torque_abort: 1000.0
     on_discard: stop
     max_halvings: 4
+    math: libm
   log:
     every: 1
     encoding: ros2

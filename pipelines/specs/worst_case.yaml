@@ -3,7 +3,7 @@
 run: worst_case
 command: vafts-sim engine=native log.reproducible=true experiment=worst_case experiment.search.trials=256
   controller=aftsmc sim.step=2.0e-05
-config_sha256: 80bb2e501c6a4c3ab372989d71cc1a69dbe7414652e13dbd90e6c141bd865713
+config_sha256: 648de542fbee776b0578d5de86714424d39bb5cdffee9684345fa4950bd5b6c6
 ignored:
 - controller.smc
 - link
@@ -195,6 +195,7 @@ config:
     torque_abort: 10000.0
     on_discard: stop
     max_halvings: 4
+    math: libm
   log:
     every: 50
     encoding: ros2
