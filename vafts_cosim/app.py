@@ -287,12 +287,16 @@ def single_run(args: argparse.Namespace) -> bool:
         Singleton._instances[Plugins] = type.__call__(RunPlugins)
     try:
         app = ComposedOnce.create_main_hydra2(detect_task_name(*task_origin()), search_path(args))
+
+        def composed() -> DictConfig:
+            return app.compose_config(name, args.overrides, run_mode=RunMode.RUN, with_log_configuration=True)
+
         with readable():
             try:
-                cfg = app.compose_config(name, args.overrides, run_mode=RunMode.RUN, with_log_configuration=True)
+                cfg = composed()
             except MissingConfigException:  # perhaps a config of the plugins left out: compose with them all
                 every_plugin()
-                cfg = app.compose_config(name, args.overrides, run_mode=RunMode.RUN, with_log_configuration=True)
+                cfg = composed()
         if cfg.hydra.mode == RunMode.MULTIRUN:
             GlobalHydra.instance().clear()
             every_plugin()

@@ -66,15 +66,21 @@ class CompiledLibrary:
 
 
 def compile_c(
-    sources: dict[str, str], name: str, flags: tuple[str, ...] = (), cache: Path | None = None
+    sources: dict[str, str],
+    name: str,
+    flags: tuple[str, ...] = (),
+    cache: Path | None = None,
+    math: str = "libm",
 ) -> tuple[Path, str]:
-    """Compile C ``sources`` (file name -> text; the ``.c`` files are compiled) into a cached shared library.
+    """Compile C ``sources`` (file name -> text; the ``.c`` files are compiled) into a cached shared library whose
+    elementary functions are ``math``'s (sim.math, :func:`~vafts_cosim.codegen.mathlib.with_math`).
 
     The cache key is the SHA-256 of the sources, the compiler and every flag; returns the library's
     path and that digest.
     """
+    sources, math_flags = with_math(sources, math)
     cc = shutil.which(os.environ.get("CC", "cc")) or "cc"
-    args = (*CFLAGS, *flags)
+    args = (*CFLAGS, *flags, *math_flags)
     key = "\0".join([*(f"{k}\0{v}" for k, v in sorted(sources.items())), cc, *args])
     digest = hashlib.sha256(key.encode()).hexdigest()
     out = (cache or build_dir() / "codegen") / f"{name}-{digest[:16]}"
@@ -99,8 +105,7 @@ def compile_functions(
 ) -> CompiledLibrary:
     """Generate, compile (unless cached) and return the library holding ``functions``, calling ``math``'s
     elementary functions (sim.math)."""
-    sources, flags = with_math(generate_c(functions, name), math)
-    lib, digest = compile_c(sources, name, flags, cache=cache)
+    lib, digest = compile_c(generate_c(functions, name), name, cache=cache, math=math)
     return CompiledLibrary(path=lib, source_dir=lib.parent, digest=digest, names=tuple(f.name() for f in functions))
 
 

@@ -39,7 +39,7 @@ from omegaconf.errors import ValidationError
 
 from vafts_cosim.blocks.spec import substep_count
 from vafts_cosim.codegen import c_double_p, compile_c
-from vafts_cosim.codegen.mathlib import check_math, math_of, with_math
+from vafts_cosim.codegen.mathlib import check_math, math_of
 from vafts_cosim.engines import simd
 from vafts_cosim.engines.fused import Composition, block_values, check_failure, compose, initial_failure, initial_vector
 from vafts_cosim.engines.python import RecordSink
@@ -588,8 +588,7 @@ def build_kernels(
         "stop_rules.h": (simd.C_DIR / "stop_rules.h").read_text(),
         "ensemble_run.c": (simd.C_DIR / "ensemble_run.c").read_text(),
     }
-    sources, math_flags = with_math(sources, math)
-    path, _ = compile_c(sources, f"ensemble{width}", (*simd.WIDTH_FLAGS[width], *math_flags))
+    path, _ = compile_c(sources, f"ensemble{width}", simd.WIDTH_FLAGS[width], math=math)
     return Kernels(comp, account, varying, path, width, n_out, n_q, n_m)
 
 

@@ -25,7 +25,6 @@ import numpy as np
 
 from vafts_cosim.blocks.spec import BlockSpec, substep_count
 from vafts_cosim.codegen import BufferedFunction, c_double_p, compile_c, generate_c, work_arrays
-from vafts_cosim.codegen.mathlib import with_math
 from vafts_cosim.engines.python import RecordSink, deliver
 from vafts_cosim.errors import ConfigError
 from vafts_cosim.graph.schedule import Schedule
@@ -264,8 +263,7 @@ class _Chunk:
     def __init__(self, comp: Composition, h: float, periods: int, n_out: int, math: str) -> None:
         sources = generate_c([comp.period, comp.record], "fused")
         sources["fused_run.c"] = (C_DIR / "fused_run.c").read_text()
-        sources, flags = with_math(sources, math)
-        path, _ = compile_c(sources, "fused", flags)
+        path, _ = compile_c(sources, "fused", math=math)
         self.dll = ctypes.CDLL(str(path))
         self.record = ca.external(comp.record.name(), str(path))
         f = comp.period
