@@ -1,7 +1,9 @@
 """Where a single ``vafts-sim`` run's CPU goes, phase by phase (docs/performance.md, "A whole run against FMPy's").
 
 Each of ``--runs`` fresh processes runs the app's ``cli`` with marks at the phases' ends (CPU time of the process;
-the run's child from ``getrusage(RUSAGE_CHILDREN)``); the table gives each phase's least time over the runs.
+the run's child from ``getrusage(RUSAGE_CHILDREN)``); the table gives each phase's least time over the runs, then
+the whole run of an empty Hydra app (benchmarks/tools/empty_hydra_app.py, one after each run, the least), whose
+start-up and exit are in every Hydra app's run, and how much the sum exceeds it.
 The project's modules are compiled to bytecode first, as an install compiles them.
 
 Usage: ``.venv/bin/python benchmarks/bench_startup.py [--runs N] [vafts-sim overrides ...]``
@@ -16,7 +18,7 @@ import subprocess
 import sys
 import tempfile
 
-from bench_step import compile_bytecode
+from bench_step import compile_bytecode, empty_hydra_run
 
 #: the instrumented app: prints the marks as JSON on its last stderr line
 PROBE = r"""
@@ -67,12 +69,16 @@ def main() -> None:
     ap.add_argument("overrides", nargs="*", default=["engine=master", "sim.duration=0.002"])
     args = ap.parse_args()
     compile_bytecode()
-    runs = [phases(args.overrides) for _ in range(args.runs)]
+    # interleaved, so that a slow spell of a shared machine meets both alike
+    pairs = [(phases(args.overrides), empty_hydra_run(1)) for _ in range(args.runs)]
+    runs, empty = [r for r, _ in pairs], min(e for _, e in pairs)
     least = {name: min(r[name] for r in runs) for name in runs[0]}
     print(f"vafts-sim {' '.join(args.overrides)}: CPU seconds, least of {args.runs} runs per phase")
     for name, t in least.items():
         print(f"{name:<44} {t:6.3f}")
     print(f"{'sum':<44} {sum(least.values()):6.3f}")
+    print(f"{'an empty Hydra app, whole run':<44} {empty:6.3f}  (benchmarks/tools/empty_hydra_app.py)")
+    print(f"{'the sum beyond it':<44} {sum(least.values()) - empty:6.3f}")
 
 
 if __name__ == "__main__":

@@ -9,20 +9,25 @@ graph=paper_native for the native blocks) at the same step; its wiring comes fro
 * ``FMPy container FMU, 3 FMUs``: FMPy's container (fmpy.container_fmu, written by
   vafts_cosim.graph.container.write_container from the same graph), one fmi2DoStep per step: the tool a
   user would pick to run the three FMUs as one at C speed;
+* ``FMPy container FMU, 1 ms doStep``: the same container stepped as ``fmpy.simulate_fmu`` steps it recording at
+  1 kHz: one fmi2DoStep of 1 ms, 50 internal steps, so that Python's ctypes call is paid once per 50 steps;
 * ``master, compiled core, native blocks``: engine=master graph=paper_native;
 * ``native (fused)``: engine=native, the graph composed into one compiled CasADi function;
 * the full ``vafts-sim`` run of 10 s (500,000 steps, MCAP log and metrics) with engine=master and
   engine=native, as a user starts it (a subprocess of the console script);
 * a whole 4 s ``vafts-sim engine=master`` run (log at 1 kHz) beside a whole FMPy run of the container FMU
   (``fmpy.simulate_fmu`` in a fresh ``python -c`` process, outputs recorded at 1 kHz), both timed alike (CPU
-  time of the child process, start to exit), and both again over 2 ms: their start-up and exit alone. The
+  time of the child process, start to exit), and both again over 2 ms: their start-up and exit alone, beside
+  that of an empty Hydra app (benchmarks/tools/empty_hydra_app.py), the floor of any Hydra app's run. The
   project's modules are compiled to bytecode first, as an install compiles them (FMPy's are).
 
-Lines are the best of three timed runs, set-up left out (an executor is timed between its first and
-last progress report; the container as the difference between a long and a short run). Times are CPU
-times of the process (the full runs: of the child process), so that other load on a shared machine
-shifts them less than wall time would; every line runs on one thread. The ratios
-are the targets of the issue "One graph, compiled" (docs/performance.md).
+Lines are the best of three timed runs, the lines interleaved (a round of all after another), set-up left
+out (an executor is timed between its first and last progress report; the container as the difference
+between a long and a short run). Times are CPU times of the process (the full runs: of the child
+process), so that other load on a shared machine shifts them less than wall time would; every line runs
+on one thread. The whole runs and their 2 ms twins are interleaved too, best of 3 (the full runs best of
+2). The ratios are the targets of the issues "One graph, compiled" and "What a user sees"
+(docs/performance.md).
 
 Usage: ``.venv/bin/python benchmarks/bench_step.py [--steps N] [--full-duration S] [--json PATH]``.
 """
@@ -31,6 +36,7 @@ from __future__ import annotations
 
 import argparse
 import compileall
+import contextlib
 import ctypes
 import json
 import resource
@@ -39,7 +45,7 @@ import subprocess
 import sys
 import tempfile
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
 from pathlib import Path
 
 import casadi as ca
@@ -84,95 +90,138 @@ class NullSink:
         pass
 
 
-def per_step_engine(overrides: list[str], n: int) -> float:
-    """Seconds per step of the engine of ``overrides``, timed between its first and last progress report."""
+def engine_step(overrides: list[str], n: int) -> Callable[[], float]:
+    """One timing of the engine of ``overrides``: seconds per step between its first and last progress report."""
     cfg = load_config([*BASE, *overrides])
-    best = float("inf")
-    for _ in range(3):
+
+    def timed() -> float:
         marks: list[tuple[int, float]] = []
-        outcome = make_engine(cfg).run(
-            n, NullSink(), lambda done, marks=marks: marks.append((done, time.process_time()))
-        )
+        outcome = make_engine(cfg).run(n, NullSink(), lambda done: marks.append((done, time.process_time())))
         assert outcome.status == "ok", outcome.message
         (k1, t1), (k2, t2) = marks[0], marks[-1]
-        best = min(best, (t2 - t1) / (k2 - k1))
-    return best
+        return (t2 - t1) / (k2 - k1)
+
+    return timed
 
 
-def per_step(run: Callable[[int], None], n: int, warm: int) -> float:
-    """Seconds per step of ``run``: best of 3, set-up cancelled by subtracting a ``warm``-step run."""
-    run(warm)
-    times = []
-    for _ in range(3):
+def container_step(unzip: str, n: int, per: int) -> Callable[[], float]:
+    """One timing of FMPy's container FMU extracted in ``unzip`` (graph=paper, fixed internal step ``STEP``), one
+    doStep of ``per`` steps at a time: seconds per step, its set-up cancelled by subtracting a short run's time."""
+    md = read_model_description(unzip)
+
+    def run(steps: int) -> None:
+        fmu = FMU2Slave(
+            guid=md.guid, unzipDirectory=unzip, modelIdentifier=md.coSimulation.modelIdentifier, instanceName="c"
+        )
+        fmu.instantiate()
+        fmu.setupExperiment(startTime=0.0)
+        fmu.enterInitializationMode()
+        fmu.exitInitializationMode()
+        do = fmu.dll["fmi2DoStep"]
+        do.argtypes = [ctypes.c_void_p, ctypes.c_double, ctypes.c_double, ctypes.c_int]
+        c = fmu.component
+        for k in range(steps // per):
+            if do(c, k * per * STEP, per * STEP, 1) > 1:
+                raise RuntimeError(f"container doStep failed at step {k * per}")
+        fmu.terminate()
+        fmu.freeInstance()
+
+    warm = 200 * per
+
+    def timed() -> float:
         t0 = time.process_time()
         run(warm)
         t1 = time.process_time()
         run(n + warm)
         t2 = time.process_time()
-        times.append(((t2 - t1) - (t1 - t0)) / n)
-    return min(times)
+        return ((t2 - t1) - (t1 - t0)) / n
+
+    run(warm)
+    return timed
 
 
-def bench_container(n: int) -> float:
-    """FMPy's container FMU of graph=paper (fixed step = communication step), one doStep per step."""
+@contextlib.contextmanager
+def extracted_container() -> Iterator[str]:
+    """FMPy's container FMU of graph=paper (vafts_cosim.graph.container.write_container), extracted while in use."""
     graph = graph_spec(load_config([*BASE, "engine=master", "graph=paper"]))
     with tempfile.TemporaryDirectory() as tmp:
         path = write_container(graph, lower(graph, "gauss_seidel"), Path(tmp) / "loop.fmu", STEP, {"plant": ["q[3]"]})
-        md = read_model_description(str(path))
         unzip = extract(str(path))
-
-        def run(steps: int) -> None:
-            fmu = FMU2Slave(
-                guid=md.guid, unzipDirectory=unzip, modelIdentifier=md.coSimulation.modelIdentifier, instanceName="c"
-            )
-            fmu.instantiate()
-            fmu.setupExperiment(startTime=0.0)
-            fmu.enterInitializationMode()
-            fmu.exitInitializationMode()
-            do = fmu.dll["fmi2DoStep"]
-            do.argtypes = [ctypes.c_void_p, ctypes.c_double, ctypes.c_double, ctypes.c_int]
-            c = fmu.component
-            for k in range(steps):
-                if do(c, k * STEP, STEP, 1) > 1:
-                    raise RuntimeError(f"container doStep failed at step {k}")
-            fmu.terminate()
-            fmu.freeInstance()
-
         try:
-            return per_step(run, n, 200)
+            yield unzip
         finally:
             shutil.rmtree(unzip, ignore_errors=True)
 
 
-def full_run(engine: str, duration: float) -> float:
-    """CPU time of ``vafts-sim engine=<engine> sim.duration=<duration>`` (log, metrics, summary), best of 2."""
-    exe = Path(sys.executable).parent / "vafts-sim"
-    best = float("inf")
-    for _ in range(2):
-        with tempfile.TemporaryDirectory() as tmp:
-            t0 = children_cpu()
-            subprocess.run(
-                [str(exe), f"engine={engine}", f"sim.duration={duration}", f"hydra.run.dir={tmp}"],
-                check=True,
-                capture_output=True,
-            )
-            best = min(best, children_cpu() - t0)
+def best_of(lines: dict[str, Callable[[], float]], repeat: int) -> dict[str, float]:
+    """The least of ``repeat`` timings of each line, the lines interleaved in each round, so that a slow spell of a
+    shared machine meets them alike."""
+    best = dict.fromkeys(lines, float("inf"))
+    for _ in range(repeat):
+        for name, timed in lines.items():
+            best[name] = min(best[name], timed())
     return best
 
 
-def fmpy_container_run(duration: float) -> float:
-    """CPU time of a whole FMPy run of the container FMU of graph=paper, as a user scripts it: ``fmpy.simulate_fmu``
-    in a fresh process, recording its outputs at 1 kHz (the container steps 2e-5 s inside), best of 2."""
-    graph = graph_spec(load_config([*BASE, "engine=master", "graph=paper"]))
-    best = float("inf")
+#: a command of a whole run, given a fresh directory for its outputs
+Command = Callable[[Path], list[str]]
+
+
+def empty_hydra_app(out: Path) -> list[str]:
+    """The empty Hydra app (benchmarks/tools/empty_hydra_app.py): the start-up and exit every Hydra app's run has."""
+    return [sys.executable, str(Path(__file__).parent / "tools" / "empty_hydra_app.py"), f"hydra.run.dir={out}"]
+
+
+def vafts_sim(engine: str, duration: float) -> Command:
+    """``vafts-sim engine=<engine> sim.duration=<duration>`` (log, metrics, summary) as a user starts it."""
+    exe = str(Path(sys.executable).parent / "vafts-sim")
+    return lambda out: [exe, f"engine={engine}", f"sim.duration={duration}", f"hydra.run.dir={out}"]
+
+
+def fmpy_run(container: Path, duration: float) -> Command:
+    """A whole FMPy run of ``container`` as a user scripts it: ``fmpy.simulate_fmu`` in a fresh process, recording its
+    outputs at 1 kHz (the container steps 2e-5 s inside)."""
+    code = f"import fmpy; fmpy.simulate_fmu({str(container)!r}, stop_time={duration}, output_interval=1e-3)"
+    return lambda out: [sys.executable, "-c", code]
+
+
+def cpu_times(commands: dict[str, Command], repeat: int) -> dict[str, float]:
+    """The least CPU time (of the process and its children, start to exit) of each command over ``repeat`` rounds,
+    the commands interleaved in each round, so that a slow spell of a shared machine meets them alike."""
+    best = dict.fromkeys(commands, float("inf"))
     with tempfile.TemporaryDirectory() as tmp:
-        path = write_container(graph, lower(graph, "gauss_seidel"), Path(tmp) / "loop.fmu", STEP, {"plant": ["q[3]"]})
-        code = f"import fmpy; fmpy.simulate_fmu({str(path)!r}, stop_time={duration}, output_interval=1e-3)"
-        for _ in range(2):
-            t0 = children_cpu()
-            subprocess.run([sys.executable, "-c", code], check=True, capture_output=True)
-            best = min(best, children_cpu() - t0)
+        for r in range(repeat):
+            for i, (name, command) in enumerate(commands.items()):
+                t0 = children_cpu()
+                subprocess.run(command(Path(tmp) / f"{r}-{i}"), check=True, capture_output=True)
+                best[name] = min(best[name], children_cpu() - t0)
     return best
+
+
+def empty_hydra_run(runs: int = 2) -> float:
+    """CPU time of a whole run of the empty Hydra app, best of ``runs``."""
+    return cpu_times({"empty": empty_hydra_app}, runs)["empty"]
+
+
+def whole_runs(full_duration: float) -> dict[str, float]:
+    """CPU time of every whole run the benchmark compares, interleaved, best of 3 (the full runs' of 2)."""
+    graph = graph_spec(load_config([*BASE, "engine=master", "graph=paper"]))
+    with tempfile.TemporaryDirectory() as tmp:
+        container = write_container(
+            graph, lower(graph, "gauss_seidel"), Path(tmp) / "loop.fmu", STEP, {"plant": ["q[3]"]}
+        )
+        times = cpu_times(
+            {
+                "whole vafts-sim engine=master": vafts_sim("master", WHOLE_RUN),
+                "whole FMPy container": fmpy_run(container, WHOLE_RUN),
+                "start-up vafts-sim engine=master": vafts_sim("master", START_UP),
+                "start-up FMPy container": fmpy_run(container, START_UP),
+                "start-up an empty Hydra app": empty_hydra_app,
+            },
+            3,
+        )
+    full = cpu_times({f"full {e}": vafts_sim(e, full_duration) for e in ("master", "native")}, 2)
+    return times | full
 
 
 def compile_bytecode() -> None:
@@ -236,19 +285,22 @@ def main() -> None:
     args = ap.parse_args()
     build_fmus()
     n = args.steps
-    us = {
-        "master, compiled core, 3 FMUs": per_step_engine(["engine=master", "graph=paper"], n),
-        "master, Python loop, 3 FMUs": per_step_engine(["engine=master", "graph=paper", "engine.compiled=false"], n),
-        "master, compiled core, 3 FMI 3.0 FMUs": per_step_engine(["engine=master", "graph=paper", *FMI3], n),
-        "FMPy container FMU, 3 FMUs": bench_container(n),
-        "master, compiled core, native blocks": per_step_engine(["engine=master", "graph=paper_native"], 10 * n),
-        "native (fused)": per_step_engine(["engine=native"], 20 * n),
-    }
-    us = {k: v * 1e6 for k, v in us.items()}
+    with extracted_container() as unzip:
+        lines = {
+            "master, compiled core, 3 FMUs": engine_step(["engine=master", "graph=paper"], n),
+            "master, Python loop, 3 FMUs": engine_step(["engine=master", "graph=paper", "engine.compiled=false"], n),
+            "master, compiled core, 3 FMI 3.0 FMUs": engine_step(["engine=master", "graph=paper", *FMI3], n),
+            "FMPy container FMU, 3 FMUs": container_step(unzip, n, 1),
+            "FMPy container FMU, 1 ms doStep": container_step(unzip, n, 50),
+            "master, compiled core, native blocks": engine_step(["engine=master", "graph=paper_native"], 10 * n),
+            "native (fused)": engine_step(["engine=native"], 20 * n),
+        }
+        us = {k: v * 1e6 for k, v in best_of(lines, 3).items()}
     compile_bytecode()
-    full = {e: full_run(e, args.full_duration) for e in ("master", "native")}
-    whole = {"vafts-sim engine=master": full_run("master", WHOLE_RUN), "FMPy container": fmpy_container_run(WHOLE_RUN)}
-    fixed = {"vafts-sim engine=master": full_run("master", START_UP), "FMPy container": fmpy_container_run(START_UP)}
+    runs = whole_runs(args.full_duration)
+    full = {e: runs[f"full {e}"] for e in ("master", "native")}
+    whole = {k: runs[f"whole {k}"] for k in ("vafts-sim engine=master", "FMPy container")}
+    fixed = {k: runs[f"start-up {k}"] for k in ("vafts-sim engine=master", "FMPy container", "an empty Hydra app")}
     native = us["native (fused)"]
     print(f"communication step {STEP:g} s, paper_q055, AFTSMC; best of 3 timed runs per line, CPU time")
     print(f"{'executor':<40} {'us/step':>9} {'steps/s':>12} {'x native':>9}")
@@ -277,6 +329,13 @@ def main() -> None:
     for name, value in ratios.items():
         mark = "ok" if value <= TARGETS[name] else "MISSED"
         print(f"{name:<48} {value:>9.2f} {TARGETS[name]:>8.2f}  {mark}")
+    print(
+        f"compiled master / container at 1 ms doStep: "
+        f"{us['master, compiled core, 3 FMUs'] / us['FMPy container FMU, 1 ms doStep']:.2f} (no target)"
+    )
+    # an app that composed no config, loaded no FMU, logged nothing and stepped as fast as the container
+    floor = (fixed["an empty Hydra app"] + whole["FMPy container"] - fixed["FMPy container"]) / whole["FMPy container"]
+    print(f"the least a Hydra app's whole 4 s run could be / FMPy container: {floor:.2f} (its start-up, FMPy's steps)")
     ops = fused_operations()
     calls = {k: v for k, v in ops.items() if k in LIBM}
     print(
@@ -288,6 +347,7 @@ def main() -> None:
     if args.json is not None:
         report = {"step": STEP, "us_per_step": us, "full_run_s": full, "whole_run_s": whole, "ratios": ratios}
         report["start_up_s"] = fixed
+        report["hydra_floor"] = floor
         report["targets"] = TARGETS
         args.json.write_text(json.dumps(report, indent=2) + "\n")
 

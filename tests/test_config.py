@@ -2,13 +2,19 @@
 
 from __future__ import annotations
 
+import io
 import json
+from pathlib import Path
 
+import hydra
 import numpy as np
+import omegaconf._utils
 import pytest
+import yaml
 from master_support import cli, run_outputs
+from omegaconf import OmegaConf
 
-from vafts_cosim.config.compose import CONF_DIR, load_config
+from vafts_cosim.config.compose import CONF_DIR, OMEGACONF_LOADER, libyaml_loader, load_config
 from vafts_cosim.config.packing import controller_vector, initial_state, model_error, plant_vector, wall_vector
 from vafts_cosim.controllers.controller import CTRL_PARAMS
 from vafts_cosim.errors import ConfigError
@@ -100,3 +106,49 @@ def test_a_run_logs_the_model_its_controller_used(tmp_path):
     e = np.random.default_rng(3).uniform(-1.0, 1.0, 10) * 0.1
     assert logged["relative_error"] == pytest.approx(e.tolist(), rel=1e-15)
     assert logged["k"] == pytest.approx((np.asarray(load_config().plant.k) * (1 + e)).tolist(), rel=1e-15)
+
+
+#: every YAML file a composition reads: ours and Hydra's packaged configs (its hydra/ groups)
+YAML_FILES = sorted(CONF_DIR.rglob("*.yaml")) + sorted((Path(hydra.__file__).parent / "conf").rglob("*.yaml"))
+#: scalars where YAML 1.1's rules, YAML 1.2's floats (OmegaConf's resolver) and strings part ways
+SCALARS = "a: 1e-5\nb: .inf\nc: 1_000\nd: yes\ne: ~\nf: 2026-01-01\ng: 0x1F\nh: -.5e3\ni: 1:30\nj: '1e3'\nk: .NaN\n"
+
+
+def loaded(text: str, loader: type) -> str:
+    """``text`` as ``loader`` reads it, spelled with the types (1 and 1.0 and True differ)."""
+    return repr(yaml.load(text, Loader=loader))
+
+
+def test_the_libyaml_loader_reads_every_config_as_omegaconfs_loader_does():
+    assert len(YAML_FILES) > 40 and yaml.__with_libyaml__
+    for path in YAML_FILES:
+        text = path.read_text()
+        assert loaded(text, libyaml_loader()) == loaded(text, OMEGACONF_LOADER()), path
+    assert loaded(SCALARS, libyaml_loader()) == loaded(SCALARS, OMEGACONF_LOADER())
+    assert yaml.load(SCALARS, Loader=libyaml_loader())["a"] == 1e-5  # OmegaConf's float, not YAML 1.1's string
+
+
+@pytest.mark.parametrize(
+    "text", ["a: 1\na: 2\n", "a: [1, 2\n", "a: b: c\n", "a:\n  - 1\n - 2\n", "a: 1\n\tb: 2\n", "- a\nb: 1\n"]
+)
+def test_the_libyaml_loader_fails_where_omegaconfs_loader_does(text):
+    """The same kind of error at the same line and column (libyaml words some problems its own way); a duplicate
+    key is OmegaConf's own error, word for word."""
+    errors = []
+    for loader in (libyaml_loader(), OMEGACONF_LOADER()):
+        stream = io.StringIO(text)
+        stream.name = "mine.yaml"
+        with pytest.raises(yaml.MarkedYAMLError) as err:
+            yaml.load(stream, Loader=loader)
+        mark = err.value.problem_mark
+        errors.append((type(err.value), mark.name, mark.line, mark.column))
+    assert errors[0] == errors[1]
+    if errors[0][0] is yaml.constructor.ConstructorError:
+        assert "found duplicate key a" in str(err.value)
+
+
+def test_omegaconf_and_hydra_read_yaml_with_the_libyaml_loader(tmp_path):
+    assert omegaconf._utils.get_yaml_loader is libyaml_loader  # vafts_cosim.config.compose.register put it there
+    (tmp_path / "twice.yaml").write_text("k: 1\nk: 2\n")
+    with pytest.raises(yaml.constructor.ConstructorError, match="found duplicate key k"):
+        OmegaConf.load(tmp_path / "twice.yaml")

@@ -58,7 +58,7 @@ def nothing_written(tmp_path: Path) -> None:
 @pytest.mark.parametrize(
     ("text", "problem"),
     [
-        ("name: mine\ncomponents: {a: [\n", "3:1: not valid YAML (while parsing a flow node: expected the node"),
+        ("name: mine\ncomponents: {a: [\n", "3:1: not valid YAML (while parsing a flow node: did not find exp"),
         ("name: mine\nname: again\ncomponents: {}\n", "2:1: not valid YAML (while constructing a mapping: found dup"),
     ],
     ids=["syntax_error", "duplicate_key"],

@@ -3,13 +3,15 @@
 from __future__ import annotations
 
 import contextlib
+import functools
 import math
 import re
 import typing
 from collections.abc import Callable, Iterator
 from pathlib import Path
-from typing import Any
+from typing import IO, Any
 
+import omegaconf._utils
 import yaml
 from hydra import compose, initialize_config_dir
 from hydra.core.config_store import ConfigStore
@@ -19,17 +21,44 @@ from hydra.core.override_parser.types import Override, ValueType
 from hydra.errors import ConfigCompositionException, OverrideParseException
 from omegaconf import DictConfig, OmegaConf
 from omegaconf.errors import ConfigAttributeError, ConfigKeyError
+from yaml.constructor import SafeConstructor
+from yaml.resolver import Resolver
 
 from vafts_cosim.config.schema import Config
 from vafts_cosim.config.validate import unknown_key, validate
 from vafts_cosim.errors import ConfigError
 from vafts_cosim.paths import CONF_DIR, data_root
 
+#: OmegaConf's YAML loader (omegaconf 2.3, ``omegaconf._utils.get_yaml_loader``: PyYAML's pure-Python SafeLoader with
+#: YAML 1.2's floats and an error on a duplicate key), which :func:`register` replaces by :func:`libyaml_loader`
+OMEGACONF_LOADER = omegaconf._utils.get_yaml_loader
+
+
+@functools.cache
+def libyaml_loader() -> type:
+    """OmegaConf's YAML loader over libyaml's C parser: OmegaConf's rules (its float resolver, its duplicate-key
+    error) on the events of PyYAML's ``CParser``. The same values from every file, the same places in its errors
+    (tests/test_config.py); a tenth of the parsing's CPU, about 0.05 s of each composition (docs/performance.md)."""
+    from yaml.cyaml import CParser  # only where PyYAML was built with libyaml (register checks)
+
+    rules = OMEGACONF_LOADER()
+
+    class LibyamlLoader(CParser, rules):  # CParser first: its parsing and composing, the rules' constructing
+        def __init__(self, stream: str | bytes | IO[Any]) -> None:
+            CParser.__init__(self, stream)
+            SafeConstructor.__init__(self)
+            Resolver.__init__(self)
+
+    return LibyamlLoader
+
 
 def register() -> None:
-    """Register the schema and the ``${deg:x}``, ``${pi:x}``, ``${project:}`` resolvers (idempotent).
+    """Register the schema and the ``${deg:x}``, ``${pi:x}``, ``${project:}`` resolvers, and read YAML (ours and
+    Hydra's) with :func:`libyaml_loader` where PyYAML has libyaml (idempotent).
 
     ``${project:}`` is :func:`vafts_cosim.paths.data_root`: the checkout, or the user cache of an installed wheel."""
+    if yaml.__with_libyaml__:  # OmegaConf.load looks the loader up at each call
+        omegaconf._utils.get_yaml_loader = libyaml_loader
     ConfigStore.instance().store(name="vafts_schema", node=Config)
     OmegaConf.register_new_resolver("deg", lambda x: math.radians(float(x)), replace=True)
     OmegaConf.register_new_resolver("pi", lambda x: math.pi * float(x), replace=True)
