@@ -18,8 +18,11 @@ graph=paper_native for the native blocks) at the same step; its wiring comes fro
 * a whole 4 s ``vafts-sim engine=master`` run (log at 1 kHz) beside a whole FMPy run of the container FMU
   (``fmpy.simulate_fmu`` in a fresh ``python -c`` process, outputs recorded at 1 kHz), both timed alike (CPU
   time of the child process, start to exit), and both again over 2 ms: their start-up and exit alone, beside
-  that of an empty Hydra app (benchmarks/tools/empty_hydra_app.py), the floor of any Hydra app's run. The
-  project's modules are compiled to bytecode first, as an install compiles them (FMPy's are).
+  that of an empty Hydra app (benchmarks/tools/empty_hydra_app.py), the floor of any Hydra app's run; then the
+  CPU time of Hydra's composition in a single run and in the empty app (``COMPOSITION_PROBE``), and what the
+  whole-run target leaves, beyond the empty app, the composition of conf/ and FMPy's steps, for the rest of a
+  run, beside what a run spends on it. The project's modules are compiled to bytecode first, as an install
+  compiles them (FMPy's are).
 
 Lines are the best of three timed runs, the lines interleaved (a round of all after another), set-up left
 out (an executor is timed between its first and last progress report; the container as the difference
@@ -198,6 +201,43 @@ def cpu_times(commands: dict[str, Command], repeat: int) -> dict[str, float]:
     return best
 
 
+#: runs a Hydra app's script with ``sys.argv`` from its own, then prints (stderr, last line) the CPU seconds spent in
+#: Hydra's compositions (``Hydra.compose_config``: for ``vafts-sim``, the one its single run does)
+COMPOSITION_PROBE = r"""
+import atexit, runpy, sys, time
+from hydra._internal.hydra import Hydra
+compose, spent = Hydra.compose_config, []
+def timed(self, *args, **kwargs):
+    start = time.process_time()
+    try:
+        return compose(self, *args, **kwargs)
+    finally:
+        spent.append(time.process_time() - start)
+Hydra.compose_config = timed
+atexit.register(lambda: print(sum(spent), file=sys.stderr))
+sys.argv = sys.argv[1:]
+runpy.run_path(sys.argv[0], run_name="__main__")
+"""
+
+
+def compositions(repeat: int = 3) -> dict[str, float]:
+    """CPU seconds of the composition in a whole run of ``vafts-sim engine=master`` (Hydra's composition of conf/ with
+    the run's overrides) and of the empty Hydra app (Hydra's own ``hydra`` config only), each a fresh process, the
+    two interleaved, the least of ``repeat``."""
+    apps = {"vafts-sim": vafts_sim("master", START_UP), "an empty Hydra app": empty_hydra_app}
+    best = dict.fromkeys(apps, float("inf"))
+    with tempfile.TemporaryDirectory() as tmp:
+        for r in range(repeat):
+            for name, command in apps.items():
+                argv = command(Path(tmp) / f"{name}-{r}")
+                script = argv[1:] if argv[0] == sys.executable else argv
+                proc = subprocess.run(
+                    [sys.executable, "-c", COMPOSITION_PROBE, *script], check=True, capture_output=True, text=True
+                )
+                best[name] = min(best[name], float(proc.stderr.strip().splitlines()[-1]))
+    return best
+
+
 def empty_hydra_run(runs: int = 2) -> float:
     """CPU time of a whole run of the empty Hydra app, best of ``runs``."""
     return cpu_times({"empty": empty_hydra_app}, runs)["empty"]
@@ -334,8 +374,21 @@ def main() -> None:
         f"{us['master, compiled core, 3 FMUs'] / us['FMPy container FMU, 1 ms doStep']:.2f} (no target)"
     )
     # an app that composed no config, loaded no FMU, logged nothing and stepped as fast as the container
-    floor = (fixed["an empty Hydra app"] + whole["FMPy container"] - fixed["FMPy container"]) / whole["FMPy container"]
+    empty, fmpy_steps = fixed["an empty Hydra app"], whole["FMPy container"] - fixed["FMPy container"]
+    floor = (empty + fmpy_steps) / whole["FMPy container"]
     print(f"the least a Hydra app's whole 4 s run could be / FMPy container: {floor:.2f} (its start-up, FMPy's steps)")
+    composed = compositions()
+    config = composed["vafts-sim"] - composed["an empty Hydra app"]
+    # what the target leaves, and what a run spends, beyond the empty app, the composition of conf/ and FMPy's steps
+    target = TARGETS["whole 4 s run: vafts-sim master / FMPy container"]
+    budget = target * whole["FMPy container"] - empty - config - fmpy_steps
+    spent = whole["vafts-sim engine=master"] - empty - config - fmpy_steps
+    print(
+        f"the composition of conf/ in a single run: {composed['vafts-sim']:.3f} s, Hydra's own config in the empty "
+        f"app: {composed['an empty Hydra app']:.3f} s; beyond the empty app, this composition and FMPy's steps, "
+        f"the target leaves {budget:.2f} s for the rest of a run (validation, FMU loading, crash isolation, log, "
+        f"metrics, steps slower than FMPy's), which spends {spent:.2f} s"
+    )
     ops = fused_operations()
     calls = {k: v for k, v in ops.items() if k in LIBM}
     print(
@@ -348,6 +401,8 @@ def main() -> None:
         report = {"step": STEP, "us_per_step": us, "full_run_s": full, "whole_run_s": whole, "ratios": ratios}
         report["start_up_s"] = fixed
         report["hydra_floor"] = floor
+        report["compositions_s"] = composed
+        report["budget_s"] = {"left by the target": budget, "spent": spent}
         report["targets"] = TARGETS
         args.json.write_text(json.dumps(report, indent=2) + "\n")
 
