@@ -19,10 +19,10 @@ graph=paper_native for the native blocks) at the same step; its wiring comes fro
   (``fmpy.simulate_fmu`` in a fresh ``python -c`` process, outputs recorded at 1 kHz), both timed alike (CPU
   time of the child process, start to exit), and both again over 2 ms: their start-up and exit alone, beside
   that of an empty Hydra app (benchmarks/tools/empty_hydra_app.py), the floor of any Hydra app's run; then the
-  CPU time of Hydra's composition in a single run and in the empty app (``COMPOSITION_PROBE``), and what the
-  whole-run target leaves, beyond the empty app, the composition of conf/ and FMPy's steps, for the rest of a
-  run, beside what a run spends on it. The project's modules are compiled to bytecode first, as an install
-  compiles them (FMPy's are).
+  CPU time of Hydra's composition in a single run (also with OmegaConf's pure-Python YAML loader) and in the
+  empty app (``COMPOSITION_PROBE``), and what the whole-run target leaves, beyond the empty app, the
+  composition of conf/ and FMPy's steps, for the rest of a run, beside what a run spends on it. The project's
+  modules are compiled to bytecode first, as an install compiles them (FMPy's are).
 
 Lines are the best of three timed runs, the lines interleaved (a round of all after another), set-up left
 out (an executor is timed between its first and last progress report; the container as the difference
@@ -220,19 +220,33 @@ runpy.run_path(sys.argv[0], run_name="__main__")
 """
 
 
+#: put before the probe: OmegaConf's own YAML loader (pure Python) in place of libyaml's (vafts_cosim.config.compose)
+PURE_PYTHON_YAML = (
+    "import omegaconf._utils, vafts_cosim.config.compose as c; omegaconf._utils.get_yaml_loader = c.OMEGACONF_LOADER\n"
+)
+
+
 def compositions(repeat: int = 3) -> dict[str, float]:
     """CPU seconds of the composition in a whole run of ``vafts-sim engine=master`` (Hydra's composition of conf/ with
-    the run's overrides) and of the empty Hydra app (Hydra's own ``hydra`` config only), each a fresh process, the
-    two interleaved, the least of ``repeat``."""
-    apps = {"vafts-sim": vafts_sim("master", START_UP), "an empty Hydra app": empty_hydra_app}
+    the run's overrides; then the same with OmegaConf's pure-Python YAML loader) and of the empty Hydra app (Hydra's
+    own ``hydra`` config only), each a fresh process, interleaved, the least of ``repeat``."""
+    run = vafts_sim("master", START_UP)
+    apps = {
+        "vafts-sim": ("", run),
+        "vafts-sim, pure-Python YAML": (PURE_PYTHON_YAML, run),
+        "an empty Hydra app": ("", empty_hydra_app),
+    }
     best = dict.fromkeys(apps, float("inf"))
     with tempfile.TemporaryDirectory() as tmp:
         for r in range(repeat):
-            for name, command in apps.items():
-                argv = command(Path(tmp) / f"{name}-{r}")
+            for i, (name, (before, command)) in enumerate(apps.items()):
+                argv = command(Path(tmp) / f"{i}-{r}")
                 script = argv[1:] if argv[0] == sys.executable else argv
                 proc = subprocess.run(
-                    [sys.executable, "-c", COMPOSITION_PROBE, *script], check=True, capture_output=True, text=True
+                    [sys.executable, "-c", before + COMPOSITION_PROBE, *script],
+                    check=True,
+                    capture_output=True,
+                    text=True,
                 )
                 best[name] = min(best[name], float(proc.stderr.strip().splitlines()[-1]))
     return best
@@ -384,7 +398,8 @@ def main() -> None:
     budget = target * whole["FMPy container"] - empty - config - fmpy_steps
     spent = whole["vafts-sim engine=master"] - empty - config - fmpy_steps
     print(
-        f"the composition of conf/ in a single run: {composed['vafts-sim']:.3f} s, Hydra's own config in the empty "
+        f"the composition of conf/ in a single run: {composed['vafts-sim']:.3f} s (with OmegaConf's pure-Python YAML "
+        f"loader {composed['vafts-sim, pure-Python YAML']:.3f} s), Hydra's own config in the empty "
         f"app: {composed['an empty Hydra app']:.3f} s; beyond the empty app, this composition and FMPy's steps, "
         f"the target leaves {budget:.2f} s for the rest of a run (validation, FMU loading, crash isolation, log, "
         f"metrics, steps slower than FMPy's), which spends {spent:.2f} s"
