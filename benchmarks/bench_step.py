@@ -41,6 +41,7 @@ import argparse
 import compileall
 import contextlib
 import ctypes
+import itertools
 import json
 import resource
 import shutil
@@ -143,13 +144,18 @@ def container_step(unzip: str, n: int, per: int) -> Callable[[], float]:
     return timed
 
 
+def paper_container(directory: Path) -> Path:
+    """FMPy's container FMU of graph=paper (vafts_cosim.graph.container.write_container), written into ``directory``:
+    a fixed internal step ``STEP``, the plant's q3 among its outputs."""
+    graph = graph_spec(load_config([*BASE, "engine=master", "graph=paper"]))
+    return write_container(graph, lower(graph, "gauss_seidel"), directory / "loop.fmu", STEP, {"plant": ["q[3]"]})
+
+
 @contextlib.contextmanager
 def extracted_container() -> Iterator[str]:
-    """FMPy's container FMU of graph=paper (vafts_cosim.graph.container.write_container), extracted while in use."""
-    graph = graph_spec(load_config([*BASE, "engine=master", "graph=paper"]))
+    """:func:`paper_container`, extracted while in use."""
     with tempfile.TemporaryDirectory() as tmp:
-        path = write_container(graph, lower(graph, "gauss_seidel"), Path(tmp) / "loop.fmu", STEP, {"plant": ["q[3]"]})
-        unzip = extract(str(path))
+        unzip = extract(str(paper_container(Path(tmp))))
         try:
             yield unzip
         finally:
@@ -188,17 +194,26 @@ def fmpy_run(container: Path, duration: float) -> Command:
     return lambda out: [sys.executable, "-c", code]
 
 
+def fresh_dirs(root: Path) -> Iterator[Path]:
+    """Directories below ``root`` that no run has used: one for each run's outputs."""
+    return (root / str(i) for i in itertools.count())
+
+
 def cpu_times(commands: dict[str, Command], repeat: int) -> dict[str, float]:
     """The least CPU time (of the process and its children, start to exit) of each command over ``repeat`` rounds,
-    the commands interleaved in each round, so that a slow spell of a shared machine meets them alike."""
-    best = dict.fromkeys(commands, float("inf"))
+    interleaved (:func:`best_of`)."""
     with tempfile.TemporaryDirectory() as tmp:
-        for r in range(repeat):
-            for i, (name, command) in enumerate(commands.items()):
+        dirs = fresh_dirs(Path(tmp))
+
+        def timed(command: Command) -> Callable[[], float]:
+            def run() -> float:
                 t0 = children_cpu()
-                subprocess.run(command(Path(tmp) / f"{r}-{i}"), check=True, capture_output=True)
-                best[name] = min(best[name], children_cpu() - t0)
-    return best
+                subprocess.run(command(next(dirs)), check=True, capture_output=True)
+                return children_cpu() - t0
+
+            return run
+
+        return best_of({name: timed(command) for name, command in commands.items()}, repeat)
 
 
 #: runs a Hydra app's script with ``sys.argv`` from its own, then prints (stderr, last line) the CPU seconds spent in
@@ -230,26 +245,26 @@ def compositions(repeat: int = 3) -> dict[str, float]:
     """CPU seconds of the composition in a whole run of ``vafts-sim engine=master`` (Hydra's composition of conf/ with
     the run's overrides; then the same with OmegaConf's pure-Python YAML loader) and of the empty Hydra app (Hydra's
     own ``hydra`` config only), each a fresh process, interleaved, the least of ``repeat``."""
-    run = vafts_sim("master", START_UP)
-    apps = {
-        "vafts-sim": ("", run),
-        "vafts-sim, pure-Python YAML": (PURE_PYTHON_YAML, run),
-        "an empty Hydra app": ("", empty_hydra_app),
-    }
-    best = dict.fromkeys(apps, float("inf"))
     with tempfile.TemporaryDirectory() as tmp:
-        for r in range(repeat):
-            for i, (name, (before, command)) in enumerate(apps.items()):
-                argv = command(Path(tmp) / f"{i}-{r}")
+        dirs = fresh_dirs(Path(tmp))
+
+        def timed(before: str, command: Command) -> Callable[[], float]:
+            def run() -> float:
+                argv = command(next(dirs))
                 script = argv[1:] if argv[0] == sys.executable else argv
-                proc = subprocess.run(
-                    [sys.executable, "-c", before + COMPOSITION_PROBE, *script],
-                    check=True,
-                    capture_output=True,
-                    text=True,
-                )
-                best[name] = min(best[name], float(proc.stderr.strip().splitlines()[-1]))
-    return best
+                probe = [sys.executable, "-c", before + COMPOSITION_PROBE, *script]
+                proc = subprocess.run(probe, check=True, capture_output=True, text=True)
+                return float(proc.stderr.strip().splitlines()[-1])
+
+            return run
+
+        run = vafts_sim("master", START_UP)
+        lines = {
+            "vafts-sim": timed("", run),
+            "vafts-sim, pure-Python YAML": timed(PURE_PYTHON_YAML, run),
+            "an empty Hydra app": timed("", empty_hydra_app),
+        }
+        return best_of(lines, repeat)
 
 
 def empty_hydra_run(runs: int = 2) -> float:
@@ -259,11 +274,8 @@ def empty_hydra_run(runs: int = 2) -> float:
 
 def whole_runs(full_duration: float) -> dict[str, float]:
     """CPU time of every whole run the benchmark compares, interleaved, best of 3 (the full runs' of 2)."""
-    graph = graph_spec(load_config([*BASE, "engine=master", "graph=paper"]))
     with tempfile.TemporaryDirectory() as tmp:
-        container = write_container(
-            graph, lower(graph, "gauss_seidel"), Path(tmp) / "loop.fmu", STEP, {"plant": ["q[3]"]}
-        )
+        container = paper_container(Path(tmp))
         times = cpu_times(
             {
                 "whole vafts-sim engine=master": vafts_sim("master", WHOLE_RUN),
